@@ -1,0 +1,407 @@
+"""The semi-empirical combined-slip model, Sections 3 and 4.
+
+Each pure-slip force is split into an adhesive and a sliding part with the
+brush-model fractions θ of (70). Each part is then rebuilt at the combined
+slip (λ, α) from the pure-slip curve at an equivalent pure slip, scaled by a
+brush-model factor. The adhesive parts use the deformation-invariant
+(Property 5) or region-invariant (Property 8) pure slips; the sliding parts
+the deformation- (6), region- (9), slip-velocity- (11) or slip-velocity
+component-invariant (13) ones.
+
+How the printed properties are evaluated
+----------------------------------------
+The properties are quotients of quantities that vanish together at zero
+slip or at ψ = 1, which the report resolves case by case (Appendix C). Here
+every property is written through two factors that are finite everywhere:
+
+* the adhesion scale ``A = Fa/(1 − ψ)²``. For Properties 5 and 8 alike,
+  A_x = 3ρx·σx·k(σ0x)/p(ψ0x) with the secant slope k(σ0) = F0(σ0)/σ0 and
+  p(ψ) = 3ρ(1 − ψ)² + ψ(3 − 2ψ), (74), (78), (118), (126);
+* the sliding friction estimate ``μ̂·Fz = θ(σ0)·F0(σ0)/(ψ0²(3 − 2ψ0))``, the
+  sliding force the pure-slip curve implies for a fully sliding patch. With
+  it Properties 6, 9, 11 and 13 all read Fs = −μ̂·Fz·ψ²(3 − 2ψ)·(cos βf, sin βf),
+  which is (75), (79), (81) and (84) with their Γ factors multiplied out.
+
+The secant slope at σ0 = 0 is the limit −C from the model's ``stiffness``.
+So the velocity-invariant slips stay defined at v = 0, where the report's Γ
+factors (82) and (85) are singular: at zero slip velocity the sliding
+friction estimate is the brush limit C·σ°/(3ρ) = μs·Fz.
+
+For collinear and maximum-dissipation friction the ratio μsx/μsy is taken
+from the estimates μ̂x/μ̂y at the sliding pure slips (Appendix E,
+Algorithms 2 and 4), which is exact for the brush model at any slip.
+
+The aligning moment is M'z of Property 14 with |sin βf| for |sin β| (errata 3)
+and M''z from the force parts by the last lines of (61) and (62), which is
+Property 15 for region-invariant and Property 16 for velocity-invariant
+parts, and the same construction for the other combinations.
+
+Curves that do not pass through the origin
+------------------------------------------
+A pure-slip model with ``offsets`` (ply-steer, conicity, residual torque)
+has F0y(0) ≠ 0, for which the report has no construction. The combined
+model is applied to the curves less their zero-slip values, and each offset
+is added back weighted by the adhesive fraction 1 − θ of the pure slip in
+the other direction: Fy gains Fy0(0)·(1 − θx(σx)), Mz gains Mz0(0)·(1 − θx(σx))
+and Fx gains Fx0(0)·(1 − θy(σy)), all booked to the adhesion parts (M'z for
+the moment). Pure slip is reproduced exactly, and the offsets fade as the
+patch slides, so that a locked wheel still slides against its slip velocity.
+This is the role the weighting Gyκ plays for SVy in Magic Formula 5.2.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from .partition import (
+    FRICTION_MODELS,
+    adhesion_denominator,
+    adhesion_fraction,
+    adhesive_trail,
+    sliding_direction,
+    sliding_load_fraction,
+    sliding_torque_polynomial,
+)
+from .pure_slip import MagicFormulaTire
+from . import slips
+from .slips import kinematics, pure_normalised_slip_x, pure_normalised_slip_y
+
+ADHESION_MODELS = ("deformation", "region")
+SLIDING_MODELS = ("deformation", "region", "velocity", "velocity_component")
+PROJECTION_ONLY_SLIDING = ("deformation", "velocity_component")
+DEFAULT_REFERENCE_SPEED = 10.0
+BLOCK_SIZE = 16384  # points per block of a large evaluation
+
+
+class CombinedSlipResult(NamedTuple):
+    """Combined forces (N) and aligning moment (N·m) with the parts behind them.
+
+    ``psi`` is the normalised slip ψ(σx, σy) of (33), saturated at 1: below 1
+    a fraction 1 − ψ of the contact length adheres, at 1 it all slides.
+    """
+
+    Fx: np.ndarray
+    Fy: np.ndarray
+    Mz: np.ndarray
+    Fx_adhesion: np.ndarray
+    Fx_sliding: np.ndarray
+    Fy_adhesion: np.ndarray
+    Fy_sliding: np.ndarray
+    Mz_lateral: np.ndarray
+    Mz_deformation: np.ndarray
+    psi: np.ndarray
+
+
+def secant_slope(force, slip, stiffness):
+    """F0(x)/x, with its limit −C at x = 0.
+
+    ``slip`` is λ0 for the longitudinal curve and sin α0 for the lateral one;
+    both have slope 1 against σ0 at zero, so the limit is the stiffness of
+    (8) either way.
+    """
+    at_zero = slip == 0.0
+    return force / (slip + at_zero) - stiffness * at_zero
+
+
+def derived_limit_slips(stiffness, peaks, carcass_compensation=True):
+    """Limit slips (σx°, σy°) from the pure-slip stiffness and peaks.
+
+    σx° = 3·F0x*/Cλ, (94a). σy° = F0y*·(2/Cλ + 1/Cα) with the carcass
+    compensation of (105), else 3·F0y*/Cα, (94b) with α in rad. Both follow
+    from (32) and (53) for ρ = 1.
+    """
+    c_lambda, c_alpha = stiffness[0], stiffness[1]
+    peak_x, peak_y = peaks
+    limit_x = 3.0 * peak_x / c_lambda
+    if carcass_compensation:
+        limit_y = peak_y * (2.0 / c_lambda + 1.0 / c_alpha)
+    else:
+        limit_y = 3.0 * peak_y / c_alpha
+    return limit_x, limit_y
+
+
+def _require(value, name, condition, message):
+    if not np.all(condition):
+        bad = np.asarray(value)[~np.asarray(condition)] if np.ndim(value) else value
+        first = np.ravel(bad)[0] if np.ndim(bad) else bad
+        raise ValueError(f"{name} {message}, got {first!r}")
+
+
+class CombinedSlip:
+    """Semi-empirical combined-slip tire model built on pure-slip curves.
+
+    Parameters
+    ----------
+    pure_slip : PureSlipModel, optional
+        Source of the pure-slip curves; :class:`MagicFormulaTire` defaults.
+    adhesion : {"deformation", "region"}
+        Equivalent pure slip of the adhesion forces: Property 5 or 8.
+    sliding : {"deformation", "region", "velocity", "velocity_component"}
+        Equivalent pure slip of the sliding forces: Property 6, 9, 11 or 13.
+    friction : {"collinear", "projection", "mdr"}
+        Sliding-friction direction, (48)-(50). The deformation- and
+        velocity-component-invariant sliding forces are defined by the report
+        for slip projection only (Remarks 5 and 9).
+    rho_x, rho_y : float
+        Ratios μa/μs of adhesive to sliding friction, > 0, Section 4.1.
+    v0 : float, optional
+        Speed in m/s at which the pure-slip curves hold. Default: the model's
+        ``reference_speed`` if it has one, else 10 m/s (Section 5.3).
+    driving_correction : bool
+        Build the driving side (λ < 0) from the braking side, Section 4.4.
+    carcass_compensation : bool
+        Derive σy° with the flexible-carcass correction (105).
+    limit_slips : (float, float), optional
+        Explicit limit slips (σx°, σy°) in terms of σ, overriding (94a)/(105).
+    """
+
+    def __init__(
+        self,
+        pure_slip=None,
+        adhesion="deformation",
+        sliding="velocity",
+        friction="collinear",
+        rho_x=1.0,
+        rho_y=1.0,
+        v0=None,
+        driving_correction=True,
+        carcass_compensation=True,
+        limit_slips=None,
+    ):
+        if adhesion not in ADHESION_MODELS:
+            raise ValueError(f"adhesion must be one of {ADHESION_MODELS}, got {adhesion!r}")
+        if sliding not in SLIDING_MODELS:
+            raise ValueError(f"sliding must be one of {SLIDING_MODELS}, got {sliding!r}")
+        if friction not in FRICTION_MODELS:
+            raise ValueError(f"friction must be one of {FRICTION_MODELS}, got {friction!r}")
+        if sliding in PROJECTION_ONLY_SLIDING and friction != "projection":
+            raise ValueError(
+                f"sliding={sliding!r} is defined by the report for slip-projection friction only "
+                f"(Remarks 5 and 9); use friction='projection', not {friction!r}"
+            )
+        for name, rho in (("rho_x", rho_x), ("rho_y", rho_y)):
+            if not (np.isfinite(rho) and rho > 0.0):
+                raise ValueError(f"{name} must be finite and > 0, got {rho!r}")
+        self.pure_slip = MagicFormulaTire() if pure_slip is None else pure_slip
+        if v0 is None:
+            v0 = getattr(self.pure_slip, "reference_speed", DEFAULT_REFERENCE_SPEED)
+        if not (np.isfinite(v0) and v0 > 0.0):
+            raise ValueError(f"v0 must be finite and > 0, got {v0!r}")
+        if limit_slips is not None:
+            limit_slips = tuple(float(value) for value in limit_slips)
+            if len(limit_slips) != 2 or not all(np.isfinite(s) and s > 0.0 for s in limit_slips):
+                raise ValueError(f"limit_slips must be two finite values > 0, got {limit_slips!r}")
+        self.adhesion = adhesion
+        self.sliding = sliding
+        self.friction = friction
+        self.rho_x = float(rho_x)
+        self.rho_y = float(rho_y)
+        self.v0 = float(v0)
+        self.driving_correction = bool(driving_correction)
+        self.carcass_compensation = bool(carcass_compensation)
+        self.limit_slips = limit_slips
+
+    def __repr__(self):
+        return (
+            f"CombinedSlip({self.pure_slip!r}, adhesion={self.adhesion!r}, sliding={self.sliding!r}, "
+            f"friction={self.friction!r}, rho_x={self.rho_x}, rho_y={self.rho_y}, v0={self.v0}, "
+            f"driving_correction={self.driving_correction}, "
+            f"carcass_compensation={self.carcass_compensation}, limit_slips={self.limit_slips})"
+        )
+
+    def limit_slips_at(self, Fz):
+        """Limit slips (σx°, σy°) at load Fz > 0, (94a) and (105)."""
+        if self.limit_slips is not None:
+            return self.limit_slips
+        return derived_limit_slips(
+            self.pure_slip.stiffness(Fz), self.pure_slip.peaks(Fz), self.carcass_compensation
+        )
+
+    def _longitudinal_curves(self, load, offset):
+        """F0x less its zero-slip value, for adhesion (108) and sliding (109)."""
+        fx0 = self.pure_slip.fx0
+
+        def centred(lam0):
+            return fx0(lam0, load) if offset is None else fx0(lam0, load) - offset
+
+        if not self.driving_correction:
+            return centred, centred
+
+        def adhesion(lam0):  # −F0x(−λ/(1 − 2λ)) for λ < 0, (108)
+            braking_slip = np.abs(lam0) / (1.0 - 2.0 * np.minimum(lam0, 0.0))
+            return np.sign(lam0) * centred(braking_slip)
+
+        def sliding(lam0):  # −F0x(−λ) for λ < 0, (109)
+            return np.sign(lam0) * centred(np.abs(lam0))
+
+        return adhesion, sliding
+
+    def evaluate(self, lam, alpha, v, Fz):
+        """Combined forces and moment at slip (λ, α), speed v and load Fz.
+
+        Parameters
+        ----------
+        lam : array_like
+            Longitudinal slip λ in [−1, 1]; > 0 braking, 1 locked wheel.
+        alpha : array_like
+            Slip angle α in rad, |α| ≤ π/2.
+        v : array_like
+            Wheel-centre speed in m/s, ≥ 0.
+        Fz : array_like
+            Normal load in N; Fz ≤ 0 (wheel off the ground) gives zero.
+
+        Returns
+        -------
+        CombinedSlipResult
+            Arrays broadcast over the inputs.
+        """
+        lam, alpha, v, Fz = (np.asarray(x, dtype=float) for x in (lam, alpha, v, Fz))
+        for name, value in (("lam", lam), ("alpha", alpha), ("v", v), ("Fz", Fz)):
+            _require(value, name, np.isfinite(value), "must be finite")
+        _require(lam, "lam", np.abs(lam) <= 1.0, "must lie in [-1, 1]")
+        _require(alpha, "alpha", np.abs(alpha) <= 0.5 * np.pi, "must lie in [-pi/2, pi/2] rad")
+        _require(v, "v", v >= 0.0, "must be >= 0 m/s")
+        shape = np.broadcast_shapes(lam.shape, alpha.shape, v.shape, Fz.shape)
+        size = int(np.prod(shape))
+        if size <= BLOCK_SIZE:
+            return self._evaluate_block(lam, alpha, v, Fz)
+        # Large inputs go through in blocks whose temporaries stay in cache.
+        inputs = [np.broadcast_to(x, shape).ravel() for x in (lam, alpha, v, Fz)]
+        outputs = [np.empty(size) for _ in CombinedSlipResult._fields]
+        for start in range(0, size, BLOCK_SIZE):
+            block = slice(start, start + BLOCK_SIZE)
+            for output, part in zip(outputs, self._evaluate_block(*(x[block] for x in inputs))):
+                output[block] = part
+        return CombinedSlipResult(*(output.reshape(shape) for output in outputs))
+
+    def _evaluate_block(self, lam, alpha, v, Fz):
+        """:meth:`evaluate` on validated inputs."""
+        on_ground = Fz > 0.0
+        load = np.where(on_ground, Fz, 1.0)
+        pure = self.pure_slip
+        c_lambda, c_alpha, c_z = pure.stiffness(load)
+        for name, value in (("C_lambda", c_lambda), ("C_alpha", c_alpha), ("C_z", c_z)):
+            _require(value, f"pure-slip stiffness {name}", value > 0.0, "must be > 0")
+        limit_x, limit_y = self.limit_slips_at(load)
+        for name, value in (("sigma_x0", limit_x), ("sigma_y0", limit_y)):
+            _require(value, f"limit slip {name}", np.isfinite(value) & (value > 0.0), "must be finite and > 0")
+
+        offsets = pure.offsets(load) if hasattr(pure, "offsets") else None
+        fx_adhesion, fx_sliding = self._longitudinal_curves(load, None if offsets is None else offsets[0])
+        kin = kinematics(lam, alpha, limit_x, limit_y)
+        psi = kin.psi
+        rho_x, rho_y = self.rho_x, self.rho_y
+        speed_ratio = v / self.v0
+        lateral = {}
+
+        def lateral_curve(variant):
+            """Equivalent slip angle of a variant and F0y there, less F0y(0)."""
+            if variant not in lateral:
+                slip = _lateral_slip(variant, kin, speed_ratio, limit_y)
+                force = pure.fy0(slip.alpha0, load)
+                lateral[variant] = (slip, force if offsets is None else force - offsets[1])
+            return lateral[variant]
+
+        # Adhesion, Properties 5 and 8: Fa = A·(1 − ψ)².
+        lam0 = _longitudinal_slip(self.adhesion, kin, speed_ratio, limit_x)
+        scale_x = (
+            (3.0 * rho_x) * kin.sigma_x * (1.0 - lam0)
+            * secant_slope(fx_adhesion(lam0), lam0, c_lambda)
+            / adhesion_denominator(pure_normalised_slip_x(lam0, limit_x), rho_x)
+        )
+        slip, force = lateral_curve(self.adhesion)
+        scale_y = (
+            (3.0 * rho_y) * kin.sigma_y * slip.cos_alpha0
+            * secant_slope(force, slip.sin_alpha0, c_alpha)
+            / adhesion_denominator(pure_normalised_slip_y(slip.sin_alpha0, slip.cos_alpha0, limit_y), rho_y)
+        )
+        one_minus_psi = 1.0 - psi
+        adhering = one_minus_psi * one_minus_psi
+        Fax = scale_x * adhering
+        Fay = scale_y * adhering
+
+        # Sliding, Properties 6, 9, 11 and 13: Fs = −μ̂·Fz·ψ²(3 − 2ψ)·(cos βf, sin βf).
+        lam0 = _longitudinal_slip(self.sliding, kin, speed_ratio, limit_x)
+        reach_x = np.maximum(np.abs(lam0), limit_x * (1.0 - lam0))
+        mu_x = (
+            secant_slope(fx_sliding(lam0), lam0, c_lambda) * reach_x
+            / -adhesion_denominator(np.abs(lam0) / reach_x, rho_x)
+        )
+        slip, force = lateral_curve(self.sliding)
+        reach_y = np.maximum(np.abs(slip.sin_alpha0), limit_y * slip.cos_alpha0)
+        mu_y = (
+            secant_slope(force, slip.sin_alpha0, c_alpha) * reach_y
+            / -adhesion_denominator(np.abs(slip.sin_alpha0) / reach_y, rho_y)
+        )
+        cos_f, sin_f = sliding_direction(kin.cos_beta, kin.sin_beta, mu_x, mu_y, self.friction)
+        sliding_load = sliding_load_fraction(psi)
+        Fsx = -mu_x * sliding_load * cos_f
+        Fsy = -mu_y * sliding_load * sin_f
+
+        # Aligning moment M'z, Property 14 with errata 3, on region-invariant slips.
+        half_length = 3.0 * c_z / c_alpha  # (142)
+        slip, fy_region = lateral_curve("region")
+        mz_region = pure.mz0(slip.alpha0, load)
+        if offsets is not None:
+            mz_region = mz_region - offsets[2]
+        abs_sin_f = np.abs(sin_f)
+        adhesive_share = (3.0 * rho_y) * adhering / adhesion_denominator(psi, rho_y)  # 1 − θy(ψ), (71b)
+        Mz_lateral = mz_region * abs_sin_f + adhesive_trail(psi, half_length) * adhesive_share * (
+            kin.sigma_y * slip.cos_alpha0 * secant_slope(fy_region, slip.sin_alpha0, c_alpha)
+            - fy_region * abs_sin_f
+        )
+
+        # Deformation torque M''z from the force parts, (61) and (62).
+        compliance = half_length * (1.0 / c_lambda - 1.0 / c_alpha)
+        Mz_deformation = compliance * (
+            (4.0 / 3.0) * scale_x * scale_y * (adhering * one_minus_psi)
+            + 1.2 * mu_x * mu_y * cos_f * sin_f * sliding_torque_polynomial(psi)
+        )
+
+        if offsets is not None:
+            lateral_weight = adhesion_fraction(pure_normalised_slip_x(lam, limit_x), rho_x)
+            longitudinal_weight = adhesion_fraction(
+                pure_normalised_slip_y(kin.sin_alpha, kin.cos_alpha, limit_y), rho_y
+            )
+            Fax = Fax + offsets[0] * longitudinal_weight
+            Fay = Fay + offsets[1] * lateral_weight
+            Mz_lateral = Mz_lateral + offsets[2] * lateral_weight
+
+        # Every part is finite at the substitute load, so masking by multiplication is safe.
+        Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi = (
+            part * on_ground for part in (Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi)
+        )
+        return CombinedSlipResult(
+            Fx=Fax + Fsx,
+            Fy=Fay + Fsy,
+            Mz=Mz_lateral + Mz_deformation,
+            Fx_adhesion=Fax,
+            Fx_sliding=Fsx,
+            Fy_adhesion=Fay,
+            Fy_sliding=Fsy,
+            Mz_lateral=Mz_lateral,
+            Mz_deformation=Mz_deformation,
+            psi=psi,
+        )
+
+
+def _longitudinal_slip(variant, kin, speed_ratio, limit_x):
+    """λ0 of an equivalent-slip variant, (150a), (153a), (155a), (158a)."""
+    if variant == "deformation":
+        return slips.deformation_invariant_slip_x(kin)
+    if variant == "region":
+        return slips.region_invariant_slip_x(kin, limit_x)
+    if variant == "velocity":
+        return slips.velocity_invariant_slip_x(kin, speed_ratio)
+    return slips.velocity_component_invariant_slip_x(kin, speed_ratio)
+
+
+def _lateral_slip(variant, kin, speed_ratio, limit_y):
+    """α0 of an equivalent-slip variant, (150b), (153b), (155b), (158b)."""
+    if variant == "deformation":
+        return slips.deformation_invariant_slip_y(kin)
+    if variant == "region":
+        return slips.region_invariant_slip_y(kin, limit_y)
+    if variant == "velocity":
+        return slips.velocity_invariant_slip_y(kin, speed_ratio)
+    return slips.velocity_component_invariant_slip_y(kin, speed_ratio)

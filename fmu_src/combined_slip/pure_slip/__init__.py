@@ -1,0 +1,77 @@
+"""Pure-slip tire models behind one protocol.
+
+The combined-slip model needs nothing from a tire but its pure-slip curves.
+Any object with the methods of :class:`PureSlipModel` can feed it: a Magic
+Formula, the brush model of Section 2, interpolated rig data, or a `.tir`
+property file.
+
+All curves follow the report's sign convention (see :mod:`combined_slip`):
+``fx0`` has the opposite sign to ``lam``, ``fy0`` the opposite sign to
+``alpha``, and ``mz0`` the sign of ``alpha`` at small slip angles.
+"""
+
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from .brush import BrushTire
+from .magic_formula import MagicFormula, MagicFormulaTire
+from .table import TabulatedTire
+
+__all__ = [
+    "PureSlipModel",
+    "MagicFormula",
+    "MagicFormulaTire",
+    "BrushTire",
+    "TabulatedTire",
+    "curve_offsets",
+]
+
+
+@runtime_checkable
+class PureSlipModel(Protocol):
+    """What the combined-slip model asks of a pure-slip tire model.
+
+    Every method broadcasts over its array arguments and returns float arrays.
+
+    Optional members
+    ----------------
+    offsets(Fz) -> (Fx0(0), Fy0(0), Mz0(0))
+        The curves' values at zero slip (ply-steer, conicity, residual
+        torque). Models without it are taken to pass through the origin.
+    reference_speed : float
+        Speed v0 in m/s at which the curves were measured; the default for
+        :class:`~combined_slip.CombinedSlip`'s ``v0``.
+    """
+
+    def fx0(self, lam, Fz):
+        """Pure longitudinal force F0x(λ) in N, at α = 0."""
+
+    def fy0(self, alpha, Fz):
+        """Pure lateral force F0y(α) in N, at λ = 0; α in rad."""
+
+    def mz0(self, alpha, Fz):
+        """Pure aligning moment M0z(α) in N·m, at λ = 0; α in rad."""
+
+    def stiffness(self, Fz):
+        """Slopes at zero slip (Cλ, Cα, Cz), all > 0, (8) and (66).
+
+        Cλ = −∂F0x/∂λ in N, Cα = −∂F0y/∂α in N/rad, Cz = ∂M0z/∂α in N·m/rad,
+        each the exact derivative of the curve at zero slip.
+        """
+
+    def peaks(self, Fz):
+        """Peak force magnitudes (max |F0x|, max |F0y|) in N."""
+
+
+def curve_offsets(model, Fz):
+    """Values (Fx0(0), Fy0(0), Mz0(0)) of a model's curves at zero slip.
+
+    Zero for models without an ``offsets`` method, which pass through the
+    origin by construction.
+    """
+    offsets = getattr(model, "offsets", None)
+    if offsets is None:
+        zero = np.zeros(np.shape(Fz))
+        return zero, zero, zero
+    return tuple(np.asarray(value, dtype=float) for value in offsets(Fz))

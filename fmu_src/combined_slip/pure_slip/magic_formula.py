@@ -1,0 +1,109 @@
+"""Constant-coefficient Magic Formula, (12).
+
+One channel is ``y(x) = Fz·D·sin(C·arctan(B·x − E·(B·x − arctan(B·x))))``.
+D is normalised by the load: a friction coefficient for the forces, metres
+for the aligning moment, as in Simscape's constant-coefficient Magic Formula
+tire. The slope at zero is B·C·D·Fz.
+
+The report prints (12) as ``D sin(C arctan((1 − E)x + (E/B) arctan(Bx)))``,
+which drops a factor B inside the outer arctan; Section 4.3 states the slope
+as BCD, which holds for the standard form used here.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class MagicFormula:
+    """One Magic Formula channel with load-normalised peak factor D.
+
+    Parameters
+    ----------
+    B : float
+        Stiffness factor, > 0, per unit of the slip x (1 for λ, 1/rad for α).
+    C : float
+        Shape factor, > 0.
+    D : float
+        Peak factor per unit load, > 0: μ for forces, metres for Mz.
+    E : float
+        Curvature factor, ≤ 1.
+    """
+
+    B: float
+    C: float
+    D: float
+    E: float
+
+    def __post_init__(self):
+        for name in ("B", "C", "D", "E"):
+            value = getattr(self, name)
+            if not np.isfinite(value):
+                raise ValueError(f"Magic Formula {name} must be finite, got {value!r}")
+        for name in ("B", "C", "D"):
+            if getattr(self, name) <= 0.0:
+                raise ValueError(
+                    f"Magic Formula {name} must be > 0, got {getattr(self, name)!r}"
+                )
+        if self.E > 1.0:
+            raise ValueError(f"Magic Formula E must be <= 1, got {self.E!r}")
+
+    def __call__(self, x, Fz):
+        """Channel value y(x) in N (forces) or N·m (moment), (12)."""
+        bx = self.B * np.asarray(x, dtype=float)
+        phase = self.C * np.arctan(bx - self.E * (bx - np.arctan(bx)))
+        return (self.D * Fz) * np.sin(phase)
+
+    def slope(self, Fz):
+        """dy/dx at x = 0: B·C·D·Fz."""
+        return (self.B * self.C * self.D) * np.asarray(Fz, dtype=float)
+
+    def peak(self, Fz):
+        """max |y| over x ≥ 0: D·Fz when C ≥ 1, else D·sin(Cπ/2)·Fz (reached as x → ∞)."""
+        shape = 1.0 if self.C >= 1.0 else np.sin(0.5 * np.pi * self.C)
+        return (self.D * shape) * np.asarray(Fz, dtype=float)
+
+
+# A passenger-car tire on dry asphalt. The longitudinal channel is the
+# classic dry-tarmac set (Cλ = 19 Fz, peak at λ ≈ 0.18); the lateral one gives
+# Cα = 13.6 Fz/rad with its peak μ = 0.95 at α ≈ 9.7°; the aligning channel
+# gives a pneumatic trail of 20 mm at small α (contact half-length a = 3Cz/Cα
+# = 61 mm, (142)) and a peak of 15 mm·Fz at α ≈ 4.7°, changing sign near 17°.
+DEFAULT_X = MagicFormula(B=10.0, C=1.9, D=1.0, E=0.97)
+DEFAULT_Y = MagicFormula(B=11.0, C=1.3, D=0.95, E=-1.0)
+DEFAULT_Z = MagicFormula(B=8.0, C=2.3, D=0.015, E=-2.0)
+
+
+@dataclass(frozen=True)
+class MagicFormulaTire:
+    """Pure-slip tire from three constant Magic Formula channels.
+
+    F0x(λ) = −x(λ), F0y(α) = −y(α) and M0z(α) = +z(α), so that forces oppose
+    the slip and Mz has the sign of α at small slip (report convention).
+    All curves are odd and pass through the origin.
+    """
+
+    x: MagicFormula = DEFAULT_X
+    y: MagicFormula = DEFAULT_Y
+    z: MagicFormula = DEFAULT_Z
+
+    def fx0(self, lam, Fz):
+        """F0x(λ) in N, (12)."""
+        return -self.x(lam, Fz)
+
+    def fy0(self, alpha, Fz):
+        """F0y(α) in N, α in rad, (12)."""
+        return -self.y(alpha, Fz)
+
+    def mz0(self, alpha, Fz):
+        """M0z(α) in N·m, α in rad, (12)."""
+        return self.z(alpha, Fz)
+
+    def stiffness(self, Fz):
+        """(Cλ, Cα, Cz) = ((BCD)x, (BCD)y, (BCD)z)·Fz, Section 4.3."""
+        return self.x.slope(Fz), self.y.slope(Fz), self.z.slope(Fz)
+
+    def peaks(self, Fz):
+        """Peak force magnitudes (Dx·Fz, Dy·Fz) for C ≥ 1, Section 4.3."""
+        return self.x.peak(Fz), self.y.peak(Fz)
