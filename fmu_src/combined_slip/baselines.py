@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .combined import derived_limit_slips, secant_slope
+from .combined import limit_slips_of, secant_slope
 from .pure_slip import MagicFormulaTire
 from .slips import (
     kinematics,
@@ -38,10 +38,7 @@ class _Baseline:
 
     def limit_slips_at(self, Fz):
         """(σx°, σy°) as in :meth:`CombinedSlip.limit_slips_at`, (94a) and (105)."""
-        if self.limit_slips is not None:
-            return self.limit_slips
-        pure = self.pure_slip
-        return derived_limit_slips(pure.stiffness(Fz), pure.peaks(Fz), self.carcass_compensation)
+        return limit_slips_of(self.pure_slip, Fz, self.carcass_compensation, self.limit_slips)
 
     def evaluate(self, lam, alpha, v, Fz):
         """Combined (Fx, Fy) at slip (λ, α), speed v (unused) and load Fz."""

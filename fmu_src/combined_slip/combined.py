@@ -120,6 +120,15 @@ def derived_limit_slips(stiffness, peaks, carcass_compensation=True):
     return limit_x, limit_y
 
 
+def limit_slips_of(pure_slip, Fz, carcass_compensation=True, explicit=None):
+    """Limit slips of a pure-slip model at load Fz: explicit values where given, else derived."""
+    explicit = explicit or (None, None)
+    if None not in explicit:
+        return explicit
+    derived = derived_limit_slips(pure_slip.stiffness(Fz), pure_slip.peaks(Fz), carcass_compensation)
+    return tuple(d if e is None else e for e, d in zip(explicit, derived))
+
+
 def _require(value, name, condition, message):
     if not np.all(condition):
         bad = np.asarray(value)[~np.asarray(condition)] if np.ndim(value) else value
@@ -151,8 +160,9 @@ class CombinedSlip:
         Build the driving side (λ < 0) from the braking side, Section 4.4.
     carcass_compensation : bool
         Derive σy° with the flexible-carcass correction (105).
-    limit_slips : (float, float), optional
-        Explicit limit slips (σx°, σy°) in terms of σ, overriding (94a)/(105).
+    limit_slips : (float or None, float or None), optional
+        Explicit limit slips (σx°, σy°) in terms of σ, > 0, overriding
+        (94a)/(105); a None component is derived.
     """
 
     def __init__(
@@ -188,9 +198,13 @@ class CombinedSlip:
         if not (np.isfinite(v0) and v0 > 0.0):
             raise ValueError(f"v0 must be finite and > 0, got {v0!r}")
         if limit_slips is not None:
-            limit_slips = tuple(float(value) for value in limit_slips)
-            if len(limit_slips) != 2 or not all(np.isfinite(s) and s > 0.0 for s in limit_slips):
-                raise ValueError(f"limit_slips must be two finite values > 0, got {limit_slips!r}")
+            limit_slips = tuple(None if value is None else float(value) for value in limit_slips)
+            if len(limit_slips) != 2 or not all(
+                value is None or (np.isfinite(value) and value > 0.0) for value in limit_slips
+            ):
+                raise ValueError(
+                    f"limit_slips must be two values, each finite and > 0 or None, got {limit_slips!r}"
+                )
         self.adhesion = adhesion
         self.sliding = sliding
         self.friction = friction
@@ -211,11 +225,7 @@ class CombinedSlip:
 
     def limit_slips_at(self, Fz):
         """Limit slips (σx°, σy°) at load Fz > 0, (94a) and (105)."""
-        if self.limit_slips is not None:
-            return self.limit_slips
-        return derived_limit_slips(
-            self.pure_slip.stiffness(Fz), self.pure_slip.peaks(Fz), self.carcass_compensation
-        )
+        return limit_slips_of(self.pure_slip, Fz, self.carcass_compensation, self.limit_slips)
 
     def _longitudinal_curves(self, load, offset):
         """F0x less its zero-slip value, for adhesion (108) and sliding (109)."""
@@ -276,8 +286,8 @@ class CombinedSlip:
 
     def _evaluate_block(self, lam, alpha, v, Fz):
         """:meth:`evaluate` on validated inputs."""
-        on_ground = Fz > 0.0
-        load = np.where(on_ground, Fz, 1.0)
+        on_ground = np.broadcast_to(Fz > 0.0, np.broadcast_shapes(lam.shape, alpha.shape, v.shape, Fz.shape))
+        load = np.where(Fz > 0.0, Fz, 1.0)
         pure = self.pure_slip
         c_lambda, c_alpha, c_z = pure.stiffness(load)
         for name, value in (("C_lambda", c_lambda), ("C_alpha", c_alpha), ("C_z", c_z)):
@@ -367,7 +377,8 @@ class CombinedSlip:
             Fay = Fay + offsets[1] * lateral_weight
             Mz_lateral = Mz_lateral + offsets[2] * lateral_weight
 
-        # Every part is finite at the substitute load, so masking by multiplication is safe.
+        # Every part is finite at the substitute load, so masking by multiplication is
+        # safe; it also gives every part the full broadcast shape.
         Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi = (
             part * on_ground for part in (Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi)
         )

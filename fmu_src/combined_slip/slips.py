@@ -84,8 +84,8 @@ def kinematics(lam, alpha, limit_x, limit_y):
     numerator = np.sqrt(nx * nx + ny * ny)
     denominator = (1.0 - lam) * cos_alpha
     partial = numerator < denominator
-    inverse = 1.0 / np.maximum(numerator, denominator)
-    adhering = inverse * partial
+    reach = np.maximum(numerator, denominator)
+    adhering = partial / reach
     cos_beta, sin_beta, slip_speed = unit_vector(slip_x, sin_alpha)
     return Kinematics(
         lam=lam,
@@ -95,7 +95,7 @@ def kinematics(lam, alpha, limit_x, limit_y):
         numerator=numerator,
         denominator=denominator,
         partial=partial,
-        psi=numerator * inverse,
+        psi=numerator / reach,  # exactly 1 at full sliding
         sigma_x=slip_x * adhering,
         sigma_y=sin_alpha * adhering,
         slip_speed=slip_speed,

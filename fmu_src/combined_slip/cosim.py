@@ -1,0 +1,229 @@
+"""One tire as a co-simulation unit: parameters, input conditioning, slip lag, one step.
+
+This is what the FMUs do, apart from moving values across the FMI boundary;
+the pythonfmu slave delegates to it and the native FMU implements the same
+contract in C.
+
+Contract
+--------
+* Parameters are checked when initialisation ends and before every step.
+  A bad value (non-finite, ρ ≤ 0, a Magic Formula B, C or D ≤ 0 or E > 1,
+  v0 ≤ 0, negative limit slips or relaxation lengths, an unknown model
+  choice, a combination the report does not define, an unreadable
+  ``tir_file``) is an error that names the variable and the value: it fails
+  initialisation, and after initialisation it rejects the step (fmi2Discard)
+  until the value is fixed.
+* An input that is NaN or ±inf rejects the step with an error naming it.
+* λ outside [−1, 1], |α| > π/2 and v < 0 are saturated to the nearest valid
+  value, with a warning each time the input leaves the valid range.
+* Fz ≤ 0 is a wheel off the ground: zero forces, no message.
+* A rejected step leaves the outputs and the state as they were, so outputs
+  are always finite.
+* The state is the lagged slips (λ', α') of the relaxation (11), started at
+  the inputs when initialisation ends; with zero relaxation lengths they
+  follow the inputs.
+"""
+
+import math
+from pathlib import Path
+from urllib.parse import unquote, urlparse
+
+from . import interface
+from .combined import CombinedSlip
+from .pure_slip import MagicFormula, MagicFormulaTire
+from .slips import relaxed_slip
+
+OK, WARNING, DISCARD, ERROR = "ok", "warning", "discard", "error"
+
+MF_PARAMETERS = tuple(f"{factor}{channel}" for channel in "xyz" for factor in "BCDE")
+MODEL_PARAMETERS = MF_PARAMETERS + (
+    "rho_x", "rho_y", "v0", "limit_slip_x", "limit_slip_y",
+    "adhesion", "sliding", "friction", "driving_correction", "carcass_compensation", "tir_file",
+)
+INPUTS = tuple(v.name for v in interface.VARIABLES if v.causality == "input")
+OUTPUTS = tuple(v.name for v in interface.VARIABLES if v.causality == "output")
+HALF_PI = 0.5 * math.pi
+INPUT_RANGES = {"lambda": (-1.0, 1.0), "alpha": (-HALF_PI, HALF_PI), "v": (0.0, math.inf)}
+
+
+class ParameterError(ValueError):
+    """A parameter value for which the model is undefined."""
+
+
+def resolve_tir_path(name, resources):
+    """Path of a ``tir_file`` value: file:// URIs and absolute paths as given, else in ``resources``."""
+    if name.startswith("file:"):
+        return Path(unquote(urlparse(name).path))
+    path = Path(name)
+    if path.is_absolute() or resources is None:
+        return path
+    return Path(resources) / path
+
+
+def parameter_problems(values):
+    """Messages for parameter values that leave the model undefined; empty if all are valid."""
+    problems = []
+
+    def check(name, condition, requirement):
+        value = values[name]
+        if not condition(value):
+            problems.append(f"parameter {name} = {value!r} {requirement}")
+
+    finite = math.isfinite
+    for name in ("rho_x", "rho_y", "v0") + tuple(f"{f}{c}" for c in "xyz" for f in "BCD"):
+        check(name, lambda x: finite(x) and x > 0.0, "must be finite and > 0")
+    for channel in "xyz":
+        check(f"E{channel}", lambda x: finite(x) and x <= 1.0, "must be finite and <= 1")
+    for name in ("limit_slip_x", "limit_slip_y", "sigma_x", "sigma_y"):
+        check(name, lambda x: finite(x) and x >= 0.0, "must be finite and >= 0")
+    for name, enumeration in (("adhesion", "AdhesionModel"), ("sliding", "SlidingModel"), ("friction", "FrictionModel")):
+        valid = [value for _, value, _ in interface.ENUMERATIONS[enumeration]]
+        check(name, lambda x: x in valid, f"must be one of {valid}")
+    return problems
+
+
+def build_model(values, resources=None):
+    """The CombinedSlip of a parameter set; ParameterError naming the culprit if it is invalid."""
+    problems = parameter_problems(values)
+    if problems:
+        raise ParameterError("; ".join(problems))
+    if values["tir_file"]:
+        from .pure_slip.tir import TirTire
+
+        path = resolve_tir_path(values["tir_file"], resources)
+        try:
+            pure_slip = TirTire(path)
+        except (OSError, ValueError) as error:
+            raise ParameterError(f"parameter tir_file = {values['tir_file']!r}: {error}") from error
+    else:
+        pure_slip = MagicFormulaTire(
+            *(MagicFormula(*(values[f"{factor}{channel}"] for factor in "BCDE")) for channel in "xyz")
+        )
+    choice = {
+        name: interface.enumeration_item(enumeration, values[name])
+        for name, enumeration in (("adhesion", "AdhesionModel"), ("sliding", "SlidingModel"), ("friction", "FrictionModel"))
+    }
+    limits = tuple(values[name] or None for name in ("limit_slip_x", "limit_slip_y"))
+    try:
+        return CombinedSlip(
+            pure_slip,
+            rho_x=values["rho_x"],
+            rho_y=values["rho_y"],
+            v0=values["v0"],
+            driving_correction=bool(values["driving_correction"]),
+            carcass_compensation=bool(values["carcass_compensation"]),
+            limit_slips=limits,
+            **choice,
+        )
+    except ValueError as error:
+        raise ParameterError(f"parameters {choice}: {error}") from error
+
+
+class TireCoSimulation:
+    """The tire's values, lag state and step, as both FMUs expose them.
+
+    Parameters
+    ----------
+    log : callable(status, message)
+        Receives every message; status is "warning", "discard" or "error".
+    resources : path, optional
+        Folder that relative ``tir_file`` names resolve in.
+    """
+
+    def __init__(self, log, resources=None):
+        self.log = log
+        self.resources = resources
+        self.reset()
+
+    def reset(self):
+        """Back to the start values, before initialisation."""
+        self.values = {v.name: v.start for v in interface.VARIABLES}
+        for name in OUTPUTS:
+            self.values[name] = 0.0
+        self.lagged = None
+        self.saturated = {name: False for name in INPUT_RANGES}
+        self._model = None
+        self._model_key = None
+
+    @property
+    def initialized(self):
+        """True once initialisation has ended."""
+        return self.lagged is not None
+
+    def _model_for_step(self):
+        """The model of the current parameters, rebuilt when they change."""
+        problems = parameter_problems(self.values)
+        if problems:
+            raise ParameterError("; ".join(problems))
+        key = tuple(self.values[name] for name in MODEL_PARAMETERS)
+        if key != self._model_key:
+            self._model = build_model(self.values, self.resources)
+            self._model_key = key
+        return self._model
+
+    def _conditioned_inputs(self):
+        """Inputs with saturation applied; ValueError naming a non-finite one."""
+        inputs = {}
+        for name in INPUTS:
+            value = float(self.values[name])
+            if not math.isfinite(value):
+                raise ValueError(f"input {name} = {value!r} is not finite")
+            if name in INPUT_RANGES:
+                low, high = INPUT_RANGES[name]
+                clipped = min(max(value, low), high)
+                outside = clipped != value
+                if outside and not self.saturated[name]:
+                    self.log(WARNING, f"input {name} = {value!r} outside [{low!r}, {high!r}]; saturated to {clipped!r}")
+                self.saturated[name] = outside
+                value = clipped
+            inputs[name] = value
+        return inputs
+
+    def _evaluate(self, model, lam, alpha, inputs):
+        result = model.evaluate(lam, alpha, inputs["v"], inputs["Fz"])
+        for name in OUTPUTS:
+            self.values[name] = float(getattr(result, name))
+
+    def initialize(self):
+        """End of initialisation: check parameters, start the lag at the inputs, compute outputs.
+
+        Raises ParameterError or ValueError (after logging it) if that fails.
+        """
+        try:
+            model = self._model_for_step()
+            inputs = self._conditioned_inputs()
+        except ValueError as error:
+            self.log(ERROR, f"initialisation failed: {error}")
+            raise
+        self.lagged = (inputs["lambda"], inputs["alpha"])
+        self._evaluate(model, *self.lagged, inputs)
+
+    def step(self, step_size):
+        """Advance by ``step_size`` with the inputs held; False if the step is rejected."""
+        try:
+            model = self._model_for_step()
+            inputs = self._conditioned_inputs()
+        except ValueError as error:
+            self.log(DISCARD, f"step rejected: {error}")
+            return False
+        if not (math.isfinite(step_size) and step_size >= 0.0):
+            self.log(DISCARD, f"step rejected: step size {step_size!r} must be finite and >= 0")
+            return False
+        speed = inputs["v"]
+        lagged = (
+            relaxed_slip(self.lagged[0], inputs["lambda"], speed, step_size, self.values["sigma_x"]),
+            relaxed_slip(self.lagged[1], inputs["alpha"], speed, step_size, self.values["sigma_y"]),
+        )
+        self._evaluate(model, *lagged, inputs)
+        self.lagged = lagged
+        return True
+
+    def state(self):
+        """Everything a rollback needs, as JSON-compatible data."""
+        return {"values": dict(self.values), "lagged": self.lagged, "saturated": dict(self.saturated)}
+
+    def restore(self, state):
+        """Return to a :meth:`state`."""
+        self.values = dict(state["values"])
+        self.lagged = None if state["lagged"] is None else tuple(state["lagged"])
+        self.saturated = dict(state["saturated"])

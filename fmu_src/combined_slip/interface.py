@@ -1,0 +1,365 @@
+"""The FMU interface, declared once.
+
+Every FMU variable is listed here with its name, causality, variability,
+type, unit, range, start value and description. The modelDescription.xml of
+both FMUs, the pythonfmu slave's registrations, the native FMU's C header and
+the README's interface table are all generated from :data:`VARIABLES`.
+Value references are the 0-based positions in that list.
+"""
+
+import hashlib
+import math
+import uuid
+from dataclasses import dataclass
+from xml.dom import minidom
+from xml.etree import ElementTree
+
+from .pure_slip.magic_formula import DEFAULT_X, DEFAULT_Y, DEFAULT_Z
+
+MODEL_NAME = "CombinedSlipTire"
+FMI_VERSION = "2.0"
+DESCRIPTION = (
+    "Gäfvert–Svendenius semi-empirical combined-slip tire model (Lund 2003, "
+    "ISRN LUTFD2/TFRT--7606--SE): Fx, Fy and Mz from pure-slip Magic Formula curves "
+    "through the brush model. Report axes: x forward, y right, z down; lambda > 0 braking."
+)
+LICENSE = "BSD-3-Clause"
+VERSION = "0.1.0"
+
+# Unit definitions: name -> (SI base-unit exponents, display units {name: factor}).
+UNITS = {
+    "1": ({}, {}),
+    "rad": ({"rad": 1}, {"deg": 180.0 / math.pi}),
+    "m": ({"m": 1}, {"mm": 1000.0}),
+    "m/s": ({"m": 1, "s": -1}, {"km/h": 3.6}),
+    "N": ({"kg": 1, "m": 1, "s": -2}, {"kN": 0.001}),
+    "N.m": ({"kg": 1, "m": 2, "s": -2}, {}),
+}
+
+# Real type definitions: name -> (quantity, unit, display unit).
+REAL_TYPES = {
+    "Slip": ("Slip", "1", None),
+    "Ratio": ("Ratio", "1", None),
+    "Angle": ("Angle", "rad", "deg"),
+    "Velocity": ("Velocity", "m/s", None),
+    "Force": ("Force", "N", None),
+    "Torque": ("Torque", "N.m", None),
+    "Length": ("Length", "m", None),
+    "Coefficient": (None, "1", None),
+}
+
+# Enumeration types: name -> [(item name, value, description)].
+ENUMERATIONS = {
+    "AdhesionModel": [
+        ("deformation", 1, "deformation-invariant pure slips, Property 5"),
+        ("region", 2, "region-invariant pure slips, Property 8"),
+    ],
+    "SlidingModel": [
+        ("deformation", 1, "deformation-invariant pure slips, Property 6 (projection friction only)"),
+        ("region", 2, "region-invariant pure slips, Property 9"),
+        ("velocity", 3, "slip-velocity-invariant pure slips, Property 11"),
+        ("velocity_component", 4, "slip-velocity-component-invariant pure slips, Property 13 (projection friction only)"),
+    ],
+    "FrictionModel": [
+        ("collinear", 1, "sliding force opposite to the slip velocity, (41)"),
+        ("projection", 2, "slip projection, (47)"),
+        ("mdr", 3, "maximum dissipation rate, (44)"),
+    ],
+}
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One FMU variable.
+
+    ``kind`` is Real, Integer, Boolean, String or Enumeration; ``type`` names a
+    Real type of :data:`REAL_TYPES` or an enumeration of :data:`ENUMERATIONS`.
+    """
+
+    name: str
+    kind: str
+    causality: str
+    variability: str
+    description: str
+    start: object = None
+    type: str | None = None
+    min: float | None = None
+    max: float | None = None
+
+    @property
+    def unit(self):
+        if self.kind != "Real":
+            return None
+        return REAL_TYPES[self.type][1]
+
+    @property
+    def display_unit(self):
+        if self.kind != "Real":
+            return None
+        return REAL_TYPES[self.type][2]
+
+    @property
+    def initial(self):
+        """FMI 2.0 initial attribute: outputs are calculated, parameters exact."""
+        return "calculated" if self.causality == "output" else None
+
+
+def _input(name, type_, start, description, **limits):
+    return Variable(name, "Real", "input", "continuous", description, start, type_, **limits)
+
+
+def _output(name, type_, description):
+    return Variable(name, "Real", "output", "continuous", description, None, type_)
+
+
+def _tunable(name, type_, start, description, **limits):
+    return Variable(name, "Real", "parameter", "tunable", description, float(start), type_, **limits)
+
+
+def _mf(channel, mf, quantity):
+    peak = "friction coefficient" if quantity == "force" else "length, Mz/Fz"
+    return [
+        _tunable(f"B{channel}", "Coefficient", mf.B, f"Magic Formula stiffness factor B of {channel} (12), > 0", min=0.0),
+        _tunable(f"C{channel}", "Coefficient", mf.C, f"Magic Formula shape factor C of {channel} (12), > 0", min=0.0),
+        _tunable(
+            f"D{channel}",
+            "Coefficient" if quantity == "force" else "Length",
+            mf.D,
+            f"Magic Formula peak factor D of {channel} per unit load ({peak}), > 0",
+            min=0.0,
+        ),
+        _tunable(f"E{channel}", "Coefficient", mf.E, f"Magic Formula curvature factor E of {channel} (12), <= 1", max=1.0),
+    ]
+
+
+HALF_PI = math.pi / 2.0
+
+VARIABLES = [
+    _input("lambda", "Slip", 0.0, "Longitudinal slip (vx - Omega*Re)/vx, > 0 braking, 1 locked wheel; saturated to [-1, 1]", min=-1.0, max=1.0),
+    _input("alpha", "Angle", 0.0, "Slip angle, tan(alpha) = vy/vx, > 0 when the wheel moves to its right; saturated to [-pi/2, pi/2]", min=-HALF_PI, max=HALF_PI),
+    _input("v", "Velocity", 0.0, "Wheel-centre speed, >= 0; negative values are saturated to 0", min=0.0),
+    _input("Fz", "Force", 0.0, "Normal load; Fz <= 0 is a wheel off the ground and gives zero forces", min=0.0),
+    _output("Fx", "Force", "Longitudinal force, opposite in sign to lambda"),
+    _output("Fy", "Force", "Lateral force, opposite in sign to alpha"),
+    _output("Mz", "Torque", "Aligning moment Mz' + Mz'', with the sign of alpha at small slip"),
+    _output("Fx_adhesion", "Force", "Adhesive part of Fx, Property 5 or 8"),
+    _output("Fx_sliding", "Force", "Sliding part of Fx, Property 6, 9, 11 or 13"),
+    _output("Fy_adhesion", "Force", "Adhesive part of Fy, Property 5 or 8"),
+    _output("Fy_sliding", "Force", "Sliding part of Fy, Property 6, 9, 11 or 13"),
+    _output("Mz_lateral", "Torque", "Mz' from the lateral force distribution, Property 14"),
+    _output("Mz_deformation", "Torque", "Mz'' from the tread deformation, (61)-(62)"),
+    _output("psi", "Ratio", "Normalised slip psi (33), saturated at 1 (full sliding)"),
+    _tunable("rho_x", "Ratio", 1.0, "Ratio of adhesive to sliding friction, longitudinal, > 0 (Section 4.1)", min=0.0),
+    _tunable("rho_y", "Ratio", 1.0, "Ratio of adhesive to sliding friction, lateral, > 0 (Section 4.1)", min=0.0),
+    *_mf("x", DEFAULT_X, "force"),
+    *_mf("y", DEFAULT_Y, "force"),
+    *_mf("z", DEFAULT_Z, "moment"),
+    _tunable("v0", "Velocity", 10.0, "Speed at which the pure-slip curves hold, > 0 (Section 5.3)", min=0.0),
+    _tunable("limit_slip_x", "Slip", 0.0, "Longitudinal limit slip sigma_x0; 0 derives it by (94a)", min=0.0),
+    _tunable("limit_slip_y", "Slip", 0.0, "Lateral limit slip sigma_y0; 0 derives it by (105) or (94b)", min=0.0),
+    _tunable("sigma_x", "Length", 0.0, "Longitudinal relaxation length of the slip lag (11); 0 is steady state", min=0.0),
+    _tunable("sigma_y", "Length", 0.0, "Lateral relaxation length of the slip lag (11); 0 is steady state", min=0.0),
+    Variable("adhesion", "Enumeration", "parameter", "fixed", "Equivalent pure slip of the adhesion forces", 1, "AdhesionModel"),
+    Variable("sliding", "Enumeration", "parameter", "fixed", "Equivalent pure slip of the sliding forces", 3, "SlidingModel"),
+    Variable("friction", "Enumeration", "parameter", "fixed", "Sliding-friction direction (48)-(50)", 1, "FrictionModel"),
+    Variable("driving_correction", "Boolean", "parameter", "fixed", "Build the driving side from the braking curve, Section 4.4", True),
+    Variable("carcass_compensation", "Boolean", "parameter", "fixed", "Flexible-carcass limit slip (105) instead of (94b)", True),
+    Variable(
+        "tir_file",
+        "String",
+        "parameter",
+        "fixed",
+        "Pure-slip curves from this .tir file (MF 5.2/PAC2002 or MF 6.1) instead of the constant "
+        "Magic Formula coefficients, which are then ignored; a relative name resolves in the FMU's "
+        "resources, an absolute path or file:// URI is used as given; empty uses the coefficients",
+        "",
+    ),
+]
+
+BY_NAME = {variable.name: variable for variable in VARIABLES}
+VALUE_REFERENCE = {variable.name: index for index, variable in enumerate(VARIABLES)}
+
+
+def enumeration_value(enumeration, item):
+    """The integer of an enumeration item, e.g. ("SlidingModel", "velocity") -> 3."""
+    for name, value, _ in ENUMERATIONS[enumeration]:
+        if name == item:
+            return value
+    raise KeyError(f"{enumeration} has no item {item!r}")
+
+
+def enumeration_item(enumeration, value):
+    """The item name of an enumeration integer; KeyError if there is none."""
+    for name, number, _ in ENUMERATIONS[enumeration]:
+        if number == value:
+            return name
+    raise KeyError(f"{enumeration} has no value {value!r}")
+
+
+def _format(value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def interface_digest():
+    """A hash of the declared interface, the seed of each FMU's GUID."""
+    text = repr((VARIABLES, UNITS, REAL_TYPES, ENUMERATIONS, MODEL_NAME, VERSION))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def guid(model_identifier):
+    """A GUID fixed by the interface and the model identifier."""
+    return "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, f"{model_identifier}:{interface_digest()}")) + "}"
+
+
+def model_description(model_identifier, generation_tool, needs_execution_tool, source_files=()):
+    """The modelDescription.xml text for one FMU built from :data:`VARIABLES`.
+
+    The pythonfmu and the native FMU differ only in ``model_identifier`` (and
+    with it the GUID), ``generation_tool``, ``needs_execution_tool`` (the
+    pythonfmu binary needs a Python) and the C ``source_files`` the native FMU
+    ships.
+    """
+    root = ElementTree.Element(
+        "fmiModelDescription",
+        {
+            "fmiVersion": FMI_VERSION,
+            "modelName": MODEL_NAME,
+            "guid": guid(model_identifier),
+            "description": DESCRIPTION,
+            "version": VERSION,
+            "license": LICENSE,
+            "generationTool": generation_tool,
+            "variableNamingConvention": "flat",
+            "numberOfEventIndicators": "0",
+        },
+    )
+    cosim = ElementTree.SubElement(
+        root,
+        "CoSimulation",
+        {
+            "modelIdentifier": model_identifier,
+            "needsExecutionTool": _format(needs_execution_tool),
+            "canHandleVariableCommunicationStepSize": "true",
+            "canInterpolateInputs": "false",
+            "canBeInstantiatedOnlyOncePerProcess": "false",
+            "canNotUseMemoryManagementFunctions": "true",
+            "canGetAndSetFMUstate": "true",
+            "canSerializeFMUstate": "true",
+            "providesDirectionalDerivative": "false",
+        },
+    )
+    if source_files:
+        files = ElementTree.SubElement(cosim, "SourceFiles")
+        for name in source_files:
+            ElementTree.SubElement(files, "File", {"name": name})
+
+    units = ElementTree.SubElement(root, "UnitDefinitions")
+    for name, (exponents, display_units) in UNITS.items():
+        unit = ElementTree.SubElement(units, "Unit", {"name": name})
+        ElementTree.SubElement(unit, "BaseUnit", {key: str(value) for key, value in exponents.items()})
+        for display, factor in display_units.items():
+            ElementTree.SubElement(unit, "DisplayUnit", {"name": display, "factor": repr(factor)})
+
+    types = ElementTree.SubElement(root, "TypeDefinitions")
+    for name, (quantity, unit, display) in REAL_TYPES.items():
+        simple = ElementTree.SubElement(types, "SimpleType", {"name": name})
+        attributes = {"unit": unit}
+        if quantity:
+            attributes["quantity"] = quantity
+        if display:
+            attributes["displayUnit"] = display
+        ElementTree.SubElement(simple, "Real", attributes)
+    for name, items in ENUMERATIONS.items():
+        simple = ElementTree.SubElement(types, "SimpleType", {"name": name})
+        enumeration = ElementTree.SubElement(simple, "Enumeration")
+        for item, value, description in items:
+            ElementTree.SubElement(
+                enumeration, "Item", {"name": item, "value": str(value), "description": description}
+            )
+
+    categories = ElementTree.SubElement(root, "LogCategories")
+    for name, description in LOG_CATEGORIES.items():
+        ElementTree.SubElement(categories, "Category", {"name": name, "description": description})
+
+    ElementTree.SubElement(root, "DefaultExperiment", {"startTime": "0.0", "stopTime": "1.0", "stepSize": "0.001"})
+
+    variables = ElementTree.SubElement(root, "ModelVariables")
+    for reference, variable in enumerate(VARIABLES):
+        attributes = {
+            "name": variable.name,
+            "valueReference": str(reference),
+            "description": variable.description,
+            "causality": variable.causality,
+            "variability": variable.variability,
+        }
+        if variable.initial:
+            attributes["initial"] = variable.initial
+        scalar = ElementTree.SubElement(variables, "ScalarVariable", attributes)
+        typed = {}
+        if variable.type:
+            typed["declaredType"] = variable.type
+        if variable.min is not None:
+            typed["min"] = repr(float(variable.min))
+        if variable.max is not None:
+            typed["max"] = repr(float(variable.max))
+        if variable.start is not None:
+            typed["start"] = _format(variable.start)
+        ElementTree.SubElement(scalar, variable.kind, typed)
+
+    structure = ElementTree.SubElement(root, "ModelStructure")
+    outputs = ElementTree.SubElement(structure, "Outputs")
+    initial_unknowns = ElementTree.SubElement(structure, "InitialUnknowns")
+    for reference, variable in enumerate(VARIABLES):
+        if variable.causality == "output":
+            ElementTree.SubElement(outputs, "Unknown", {"index": str(reference + 1)})
+            ElementTree.SubElement(initial_unknowns, "Unknown", {"index": str(reference + 1)})
+
+    text = ElementTree.tostring(root, encoding="unicode")
+    return minidom.parseString(text).toprettyxml(indent="  ", encoding="UTF-8").decode("utf-8")
+
+
+# Log categories, shared by both FMUs.
+LOG_CATEGORIES = {
+    "logStatusWarning": "Saturated inputs and other fmi2Warning messages",
+    "logStatusDiscard": "Rejected steps (fmi2Discard)",
+    "logStatusError": "Invalid inputs, parameters and calls (fmi2Error)",
+    "logStatusFatal": "Unrecoverable failures (fmi2Fatal)",
+    "logAll": "All messages",
+}
+
+
+def interface_table():
+    """The README's Markdown table of the FMU variables."""
+    rows = [
+        "| name | causality | variability | type | unit | range | start | description |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for variable in VARIABLES:
+        unit = variable.unit or ""
+        if variable.display_unit:
+            unit += f" (display {variable.display_unit})"
+        low = "" if variable.min is None else f"{variable.min:g}"
+        high = "" if variable.max is None else f"{variable.max:g}"
+        span = f"[{low}, {high}]" if (low or high) else ""
+        kind = variable.type if variable.kind == "Enumeration" else variable.kind
+        start = "" if variable.start is None else _format(variable.start)
+        if variable.kind == "Enumeration":
+            start = f"{start} ({enumeration_item(variable.type, variable.start)})"
+        rows.append(
+            f"| `{variable.name}` | {variable.causality} | {variable.variability} | {kind} | {unit} "
+            f"| {span} | {start} | {variable.description} |"
+        )
+    return "\n".join(rows)
+
+
+def enumeration_table():
+    """Markdown list of the enumeration values."""
+    lines = []
+    for name, items in ENUMERATIONS.items():
+        values = ", ".join(f"{value} = `{item}` ({description})" for item, value, description in items)
+        lines.append(f"- `{name}`: {values}")
+    return "\n".join(lines)
