@@ -1,0 +1,105 @@
+"""Pure-slip models: Magic Formula, tabulated data, and the protocol."""
+
+import numpy as np
+import pytest
+
+from combined_slip import CombinedSlip, MagicFormula, MagicFormulaTire, PureSlipModel, TabulatedTire
+from combined_slip.pure_slip import BrushTire
+
+
+def test_models_satisfy_the_protocol():
+    lam = np.linspace(0, 1, 5)
+    for model in (MagicFormulaTire(), BrushTire(), TabulatedTire([4000.0], lam, [-lam * 1000], lam, [-lam * 900], [lam * 10])):
+        assert isinstance(model, PureSlipModel)
+
+
+def test_magic_formula_channel_values_slope_and_peak():
+    mf = MagicFormula(B=10.0, C=1.9, D=1.0, E=0.97)
+    Fz = 3000.0
+    x = 0.1
+    bx = 10.0 * x
+    expected = Fz * np.sin(1.9 * np.arctan(bx - 0.97 * (bx - np.arctan(bx))))
+    assert float(mf(x, Fz)) == pytest.approx(expected, rel=1e-15)
+    h = 1e-7
+    assert (float(mf(h, Fz)) - float(mf(-h, Fz))) / (2 * h) == pytest.approx(mf.slope(Fz), rel=1e-9)
+    grid = np.linspace(0.0, 50.0, 500001)
+    assert np.max(mf(grid, Fz)) == pytest.approx(mf.peak(Fz), rel=1e-9)
+    soft = MagicFormula(B=10.0, C=0.8, D=1.0, E=0.0)
+    assert soft.peak(Fz) == pytest.approx(Fz * np.sin(0.4 * np.pi))
+    assert np.max(soft(grid, Fz)) < soft.peak(Fz)
+
+
+def test_magic_formula_tire_signs():
+    """Report convention: forces oppose the slip, Mz follows α at small slip."""
+    tire = MagicFormulaTire()
+    assert tire.fx0(0.1, 4000.0) < 0 < tire.fx0(-0.1, 4000.0)
+    assert tire.fy0(0.05, 4000.0) < 0 < tire.fy0(-0.05, 4000.0)
+    assert tire.mz0(0.02, 4000.0) > 0 > tire.mz0(-0.02, 4000.0)
+    c_lambda, c_alpha, c_z = tire.stiffness(4000.0)
+    assert min(c_lambda, c_alpha, c_z) > 0
+
+
+def test_default_coefficients_are_plausible_for_a_car_tire():
+    tire = MagicFormulaTire()
+    Fz = 4000.0
+    c_lambda, c_alpha, c_z = tire.stiffness(Fz)
+    assert 15 < c_lambda / Fz < 25  # slip stiffness coefficient
+    assert 8 < c_alpha / Fz < 20  # cornering stiffness coefficient, per rad
+    half_length = 3 * c_z / c_alpha  # (142)
+    assert 0.04 < half_length < 0.1
+    lam = np.linspace(0, 1, 10001)
+    alpha = np.radians(np.linspace(0, 30, 30001))
+    assert 0.08 < lam[np.argmax(-tire.fx0(lam, Fz))] < 0.25
+    assert 6 < np.degrees(alpha[np.argmax(-tire.fy0(alpha, Fz))]) < 12
+    assert 0.8 < tire.peaks(Fz)[0] / Fz <= 1.2
+
+
+def test_table_interpolates_across_load_and_completes_odd_curves():
+    lam = np.linspace(0.0, 1.0, 201)
+    alpha = np.linspace(0.0, 1.2, 121)
+    mf = MagicFormulaTire()
+    loads = np.array([2000.0, 6000.0])
+    table = TabulatedTire(loads, lam, mf.fx0(lam, loads[:, None]), alpha, mf.fy0(alpha, loads[:, None]), mf.mz0(alpha, loads[:, None]))
+    # The MF here is proportional to Fz, so the load interpolation is exact.
+    for Fz in (1000.0, 2000.0, 3500.0, 6000.0, 9000.0):
+        np.testing.assert_allclose(table.fx0(lam, Fz), mf.fx0(lam, Fz), atol=1e-9 * Fz)
+        np.testing.assert_allclose(table.fx0(-lam, Fz), -mf.fx0(lam, Fz), atol=1e-9 * Fz)
+        np.testing.assert_allclose(table.fy0(-alpha, Fz), -mf.fy0(alpha, Fz), atol=1e-9 * Fz)
+    assert float(table.fx0(0.5, 0.0)) == 0.0
+    mid = (lam[1:] + lam[:-1]) / 2
+    assert np.max(np.abs(table.fx0(mid, 4000.0) - mf.fx0(mid, 4000.0))) < 0.01 * 4000.0
+    c_lambda, c_alpha, c_z = table.stiffness(4000.0)
+    assert c_lambda == pytest.approx(-float(mf.fx0(lam[1], 4000.0)) / lam[1], rel=1e-12)
+    assert table.peaks(4000.0)[0] == pytest.approx(np.max(np.abs(mf.fx0(lam, 4000.0))), rel=1e-12)
+
+
+def test_table_with_offsets_drives_the_combined_model_exactly_at_pure_slip():
+    """Rig data with ply-steer: F0y(0) ≠ 0 is reproduced at pure slip and fades with braking."""
+    lam = np.linspace(-1.0, 1.0, 401)
+    alpha = np.linspace(-1.5, 1.5, 301)
+    mf = MagicFormulaTire()
+    Fz = 4000.0
+    shift = 80.0  # N, a ply-steer force
+    table = TabulatedTire([Fz], lam, [mf.fx0(lam, Fz) + 15.0], alpha, [mf.fy0(alpha, Fz) + shift], [mf.mz0(alpha, Fz) - 2.0])
+    model = CombinedSlip(table, driving_correction=False)
+    pure_lateral = model.evaluate(0.0, alpha, model.v0, Fz)
+    np.testing.assert_allclose(pure_lateral.Fy, table.fy0(alpha, Fz), atol=1e-9 * Fz)
+    np.testing.assert_allclose(pure_lateral.Mz, table.mz0(alpha, Fz), atol=1e-9 * Fz)
+    pure_braking = model.evaluate(lam, 0.0, model.v0, Fz)
+    np.testing.assert_allclose(pure_braking.Fx, table.fx0(lam, Fz), atol=1e-9 * Fz)
+    assert float(pure_braking.Fy[lam == 0.0][0]) == pytest.approx(shift)
+    assert abs(float(model.evaluate(1.0, 0.0, model.v0, Fz).Fy)) < 1e-9  # locked: no ply-steer force
+
+
+def test_table_rejects_bad_data():
+    lam = np.linspace(0, 1, 5)
+    with pytest.raises(ValueError, match="strictly increasing"):
+        TabulatedTire([4000.0], lam[::-1], [lam], lam, [lam], [lam])
+    with pytest.raises(ValueError, match="columns"):
+        TabulatedTire([4000.0], lam, [lam[:3]], lam, [lam], [lam])
+    with pytest.raises(ValueError, match="finite"):
+        TabulatedTire([4000.0], lam, [lam * np.nan], lam, [lam], [lam])
+    with pytest.raises(ValueError, match="loads"):
+        TabulatedTire([-1.0], lam, [lam], lam, [lam], [lam])
+    with pytest.raises(ValueError, match="span zero"):
+        TabulatedTire([4000.0], lam + 0.1, [lam], lam, [lam], [lam])
