@@ -187,11 +187,13 @@ def test_limit_slips_from_the_magic_formula():
 
 
 def test_carcass_compensation_agrees_with_94b_for_an_isotropic_brush():
+    """(105) reduces to (94b) when Cx = Cy; the brush's own (32) is used when it is known."""
     brush = BrushTire(Cx=60000.0, Cy=60000.0, a=0.08, mu_ax=1.0, mu_ay=1.0)
-    with_carcass = CombinedSlip(brush).limit_slips_at(FZ)
-    without = CombinedSlip(brush, carcass_compensation=False).limit_slips_at(FZ)
-    np.testing.assert_allclose(with_carcass, brush.limit_slips(FZ), rtol=1e-12)
-    np.testing.assert_allclose(without, brush.limit_slips(FZ), rtol=1e-12)
+    stiffness, peaks = brush.stiffness(FZ), brush.peaks(FZ)
+    np.testing.assert_allclose(cs.derived_limit_slips(stiffness, peaks, True), brush.limit_slips(FZ), rtol=1e-12)
+    np.testing.assert_allclose(cs.derived_limit_slips(stiffness, peaks, False), brush.limit_slips(FZ), rtol=1e-12)
+    anisotropic = BrushTire(Cx=60000.0, Cy=40000.0, a=0.08, mu_ax=1.2, mu_ay=0.9, mu_sx=1.0, mu_sy=0.9)
+    np.testing.assert_array_equal(CombinedSlip(anisotropic).limit_slips_at(FZ), anisotropic.limit_slips(FZ))
 
 
 # Regularity: finite everywhere, continuous across the special lines.

@@ -48,7 +48,8 @@ class _Baseline:
         limit_x, limit_y = self.limit_slips_at(load)
         kin = kinematics(lam, alpha, limit_x, limit_y)
         Fx, Fy = self._forces(kin, alpha, load, limit_x, limit_y)
-        return BaselineResult(np.where(on_ground, Fx, 0.0), np.where(on_ground, Fy, 0.0))
+        on_ground = np.broadcast_to(on_ground, np.broadcast_shapes(lam.shape, alpha.shape, Fz.shape))
+        return BaselineResult(Fx * on_ground, Fy * on_ground)
 
 
 class FrictionEllipse(_Baseline):

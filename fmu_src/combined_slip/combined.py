@@ -121,12 +121,20 @@ def derived_limit_slips(stiffness, peaks, carcass_compensation=True):
 
 
 def limit_slips_of(pure_slip, Fz, carcass_compensation=True, explicit=None):
-    """Limit slips of a pure-slip model at load Fz: explicit values where given, else derived."""
+    """Limit slips of a pure-slip model at load Fz.
+
+    Explicit values where given; else the model's own ``limit_slips(Fz)`` if it
+    knows them (the brush model, (32)); else derived from its stiffness and
+    peaks by (94a) and (105) or (94b).
+    """
     explicit = explicit or (None, None)
     if None not in explicit:
         return explicit
-    derived = derived_limit_slips(pure_slip.stiffness(Fz), pure_slip.peaks(Fz), carcass_compensation)
-    return tuple(d if e is None else e for e, d in zip(explicit, derived))
+    if hasattr(pure_slip, "limit_slips"):
+        own = pure_slip.limit_slips(Fz)
+    else:
+        own = derived_limit_slips(pure_slip.stiffness(Fz), pure_slip.peaks(Fz), carcass_compensation)
+    return tuple(o if e is None else e for e, o in zip(explicit, own))
 
 
 def _require(value, name, condition, message):
@@ -161,8 +169,9 @@ class CombinedSlip:
     carcass_compensation : bool
         Derive σy° with the flexible-carcass correction (105).
     limit_slips : (float or None, float or None), optional
-        Explicit limit slips (σx°, σy°) in terms of σ, > 0, overriding
-        (94a)/(105); a None component is derived.
+        Explicit limit slips (σx°, σy°) in terms of σ, > 0; a None component
+        comes from the pure-slip model's own ``limit_slips`` if it has one
+        (the brush model), else from (94a) and (105) or (94b).
     """
 
     def __init__(

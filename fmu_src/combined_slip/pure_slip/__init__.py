@@ -42,6 +42,9 @@ class PureSlipModel(Protocol):
     reference_speed : float
         Speed v0 in m/s at which the curves were measured; the default for
         :class:`~combined_slip.CombinedSlip`'s ``v0``.
+    limit_slips(Fz) -> (σx°, σy°)
+        The limit slips (32), for models that know them; others get theirs
+        from (94a) and (105).
     """
 
     def fx0(self, lam, Fz):
