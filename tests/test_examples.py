@@ -1,0 +1,244 @@
+"""The figure scripts in examples/: each runs, and the figures show what they claim.
+
+Smoke tests run every script's ``main`` into a temporary folder with the
+Agg backend. The claim tests recompute the plotted data through the
+scripts' own ``compute_...`` functions and check the statements the report
+makes about each figure.
+"""
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "examples"))
+
+import _common  # noqa: E402
+import fig14_16_brush  # noqa: E402
+import fig21_adhesion_sliding  # noqa: E402
+import fig23_pure_slip  # noqa: E402
+import fig24_26_combined  # noqa: E402
+import fig27_force_direction  # noqa: E402
+import fig28_29_velocity  # noqa: E402
+import fig30_comparison  # noqa: E402
+import make_docs_figures  # noqa: E402
+from combined_slip import CombinedSlip, MagicFormula, MagicFormulaTire  # noqa: E402
+
+FZ = 4000.0
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+SCRIPTS = {
+    fig21_adhesion_sliding: ["fig21_adhesion_sliding"],
+    fig23_pure_slip: ["fig23_pure_slip"],
+    fig14_16_brush: ["fig14_brush_vs_lambda", "fig15_brush_vs_alpha", "fig16_brush_fy_fx"],
+    fig24_26_combined: ["fig24_combined_vs_lambda", "fig25_combined_vs_alpha", "fig26_combined_envelope"],
+    fig27_force_direction: ["fig27_force_direction"],
+    fig28_29_velocity: ["fig28_29_velocity"],
+    fig30_comparison: ["fig30_comparison"],
+    make_docs_figures: ["fig23_pure_slip", "fig24_combined", "fig27_direction", "fig30_comparison"],
+}
+
+
+def assert_pngs(paths, folder, names):
+    """``paths`` are non-empty PNG files in ``folder`` named ``names``."""
+    assert [path.name for path in paths] == [f"{name}.png" for name in names]
+    for path in paths:
+        assert path.parent == folder
+        data = path.read_bytes()
+        assert len(data) > 1000 and data.startswith(PNG_SIGNATURE)
+
+
+@pytest.mark.parametrize("script", list(SCRIPTS), ids=lambda module: module.__name__)
+def test_script_writes_its_figures(script, tmp_path):
+    assert_pngs(script.main(["--out", str(tmp_path)]), tmp_path, SCRIPTS[script])
+
+
+def test_docs_images_are_small(tmp_path):
+    for path in make_docs_figures.main(["--out", str(tmp_path)]):
+        assert path.stat().st_size < 60_000
+
+
+def tir_file():
+    """The 185/80R14 property file, shipped with the package or in ../shared."""
+    for folder in (REPO / "fmu_src" / "combined_slip" / "data" / "tir", REPO.parent / "shared" / "data" / "tir"):
+        if (folder / "mf_185_80R14.tir").exists():
+            return folder / "mf_185_80R14.tir"
+    pytest.skip("mf_185_80R14.tir not found")
+
+
+@pytest.mark.skipif(
+    importlib.util.find_spec("combined_slip.pure_slip.tir") is None,
+    reason="combined_slip.pure_slip.tir (TirTire) not written yet",
+)
+def test_tir_option_feeds_the_scripts(tmp_path):
+    args = _common.parse_args("x.py", "", ["--tir", str(tir_file())])
+    assert type(_common.pure_slip_model(args)).__name__ == "TirTire"
+    paths = fig23_pure_slip.main(["--out", str(tmp_path), "--tir", str(tir_file())])
+    assert_pngs(paths, tmp_path, ["fig23_pure_slip"])
+
+
+def test_options_build_the_models():
+    args = _common.parse_args(
+        "fig.py", "", ["--mf-x", "12,1.6,0.9,0.5", "--Fz", "3000", "--v0", "20", "--rho-x", "1.5"]
+    )
+    pure = _common.pure_slip_model(args)
+    assert pure.x == MagicFormula(12.0, 1.6, 0.9, 0.5)
+    assert pure.y == MagicFormulaTire().y
+    model = _common.combined_model(args, pure)
+    assert (model.v0, model.rho_x, model.rho_y, args.Fz) == (20.0, 1.5, 1.0, 3000.0)
+    assert args.out == REPO / "examples" / "output" / "fig"
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [["--mf-x", "1,2,3"], ["--mf-y", "1,2,a,4"], ["--mf-z", "1,2,3,5"], ["--Fz", "0"], ["--tir", "a.tir", "--mf-x", "1,2,1,0"]],
+)
+def test_bad_options_are_refused(argv):
+    with pytest.raises(SystemExit):
+        _common.parse_args("fig.py", "", argv)
+
+
+# Fig. 23 -------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def pure_slip_curves():
+    tire = MagicFormulaTire()
+    corrected = CombinedSlip(tire)
+    curves = fig23_pure_slip.compute_pure_slip(corrected, CombinedSlip(tire, driving_correction=False), FZ)
+    return corrected, curves
+
+
+def test_fig23_semi_empirical_model_reproduces_pure_slip(pure_slip_curves):
+    _, curves = pure_slip_curves
+    braking = curves.lam >= 0.0
+    np.testing.assert_allclose(curves.Fx_corrected[braking], curves.Fx_pure[braking], rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(curves.Fx_uncorrected, curves.Fx_pure, rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(curves.Fy_model, curves.Fy_pure, rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(curves.Mz_model, curves.Mz_pure, rtol=1e-9, atol=1e-6)
+
+
+def test_fig23_driving_correction_changes_the_driving_side(pure_slip_curves):
+    corrected, curves = pure_slip_curves
+    driving = curves.lam < 0.0
+    deviation = np.abs(curves.Fx_corrected[driving] - curves.Fx_pure[driving])
+    assert deviation.max() > 0.01 * corrected.pure_slip.peaks(FZ)[0]
+    assert np.all(np.sign(curves.Fx_corrected[driving]) == 1.0)  # driving pushes forward
+
+
+def test_fig23_stars_mark_the_onset_of_full_sliding(pure_slip_curves):
+    corrected, curves = pure_slip_curves
+    at_lam = corrected.evaluate(curves.limit_lam * (1.0 + 1e-9), 0.0, corrected.v0, FZ).psi
+    before_lam = corrected.evaluate(curves.limit_lam * (1.0 - 1e-6), 0.0, corrected.v0, FZ).psi
+    at_alpha = corrected.evaluate(0.0, curves.limit_alpha * (1.0 + 1e-9), corrected.v0, FZ).psi
+    before_alpha = corrected.evaluate(0.0, curves.limit_alpha * (1.0 - 1e-6), corrected.v0, FZ).psi
+    assert np.all(at_lam == 1.0) and np.all(at_alpha == 1.0)
+    assert np.all(before_lam < 1.0) and np.all(before_alpha < 1.0)
+    assert curves.limit_lam[0] < 0.0 < curves.limit_lam[1]
+
+
+# Fig. 21 -------------------------------------------------------------------
+
+
+def test_fig21_larger_rho_gives_a_larger_adhesive_fraction():
+    separation = fig21_adhesion_sliding.compute_separation(CombinedSlip(), FZ, rho_values=(0.5, 1.0, 1.5))
+    np.testing.assert_allclose(separation.Fx_adhesion + separation.Fx_sliding, separation.Fx[None, :].repeat(3, 0))
+    partial = (separation.theta[0] > 0.0) & (separation.theta[0] < 1.0)
+    assert partial.sum() > 10
+    adhesive = np.abs(separation.Fx_adhesion[:, partial])
+    assert np.all(np.diff(adhesive, axis=0) > 0.0)
+    assert np.all(np.diff(separation.theta[:, partial], axis=0) < 0.0)  # "the curves are located lower"
+    assert np.all(separation.Fx_adhesion[:, ~partial & (separation.lam > 0.0)] == 0.0)
+
+
+# Figs. 14-16 ---------------------------------------------------------------
+
+
+def test_fig14_brush_matches_the_stiffness_and_peaks_of_the_reference():
+    tire = MagicFormulaTire()
+    brush = fig14_16_brush.matching_brush(tire, FZ)
+    np.testing.assert_allclose(brush.stiffness(FZ), tire.stiffness(FZ), rtol=1e-12)
+    np.testing.assert_allclose(brush.peaks(FZ), tire.peaks(FZ), rtol=1e-12)
+    sweep = fig14_16_brush.compute_brush_vs_lambda(brush, tire, FZ, points=41)
+    # The brush with the reference's stiffness follows its curve at small slip.
+    small = (sweep.x > 0.0) & (sweep.x <= 0.025)
+    np.testing.assert_allclose(sweep.result.Fx[0, small], sweep.reference[0][small], rtol=0.1)
+
+
+def test_fig16_brush_forces_stay_inside_and_end_on_the_friction_ellipse():
+    brush = fig14_16_brush.matching_brush(MagicFormulaTire(), FZ)
+    alphas, Fx, Fy = fig14_16_brush.compute_brush_envelope(brush, FZ, points=51)
+    ratio = (Fx / (brush.mu_sx * FZ)) ** 2 + (Fy / (brush.mu_sy * FZ)) ** 2
+    assert np.all(ratio <= 1.0 + 1e-9)
+    np.testing.assert_allclose(ratio[:, -1], 1.0, rtol=1e-9)  # locked wheel: full sliding
+
+
+# Figs. 24-26 ---------------------------------------------------------------
+
+
+def test_fig26_combined_envelope_stays_inside_the_friction_ellipse():
+    envelope = fig24_26_combined.compute_envelope(CombinedSlip(), FZ, points=201)
+    assert np.all(fig24_26_combined.ellipse_ratio(envelope) <= 1.0 + 1e-3)
+
+
+def test_fig24_adhesion_vanishes_at_full_sliding_and_mz_prime_dominates():
+    sweep = fig24_26_combined.compute_combined_vs_lambda(CombinedSlip(), FZ, points=201)
+    result = sweep.result
+    full = result.psi == 1.0
+    assert full.any() and (~full).any()
+    assert np.all(result.Fx_adhesion[full] == 0.0) and np.all(result.Fy_adhesion[full] == 0.0)
+    assert np.all(np.abs(result.Mz_lateral).max(axis=1) > np.abs(result.Mz_deformation).max(axis=1))
+
+
+# Fig. 27 -------------------------------------------------------------------
+
+
+def test_fig27_only_collinear_friction_turns_the_force_onto_the_slip():
+    differences = {
+        friction: fig27_force_direction.compute_direction(CombinedSlip(friction=friction), FZ, points=101)
+        for friction in fig27_force_direction.FRICTION_LAWS
+    }
+    collinear, projection, mdr = (np.abs(differences[f].difference) for f in ("collinear", "projection", "mdr"))
+    psi = differences["collinear"].psi
+    full = psi == 1.0
+    assert full.sum() > 100
+    assert np.all(collinear[full] < 1e-9)
+    assert np.rad2deg(mdr[full].max()) > 1.0
+    combined = full & (differences["collinear"].lam[None, :] > 0.0)  # 0 < β < 90°
+    assert np.all(projection[combined] <= mdr[combined])
+    assert np.all(projection[combined] > collinear[combined])
+
+
+# Figs. 28-29 ---------------------------------------------------------------
+
+
+def test_fig28_29_higher_speed_gives_less_force_past_the_peak():
+    tire = MagicFormulaTire()
+    curves = fig28_29_velocity.compute_velocity(CombinedSlip(tire), FZ, points=101)
+    Fx, Fy = np.abs(curves.Fx), np.abs(curves.Fy)
+    past_peak = curves.lam >= curves.lam[np.argmax(np.abs(tire.fx0(curves.lam, FZ)))]
+    assert np.all(np.diff(Fx[:, past_peak], axis=0) <= 1e-9)
+    at_quarter = np.argmin(np.abs(curves.lam - 0.25))  # λ0 = 0.25·v/v0 stays on the curve
+    assert np.all(np.diff(Fx[:, at_quarter]) < -1.0)
+    at_12_deg = np.argmin(np.abs(curves.alpha - np.deg2rad(12.0)))
+    assert np.all(np.diff(Fy[:, at_12_deg]) < -1.0)
+
+
+# Fig. 30 -------------------------------------------------------------------
+
+
+def test_fig30_combinator_side_force_rises_with_braking_the_proposed_hardly():
+    args = _common.parse_args("fig30_comparison.py", "", ["--Fz", str(FZ)])
+    tire = MagicFormulaTire()
+    comparisons = fig30_comparison.compute_all(args, tire, alphas_deg=(2.0,), points=201)
+    pure = abs(float(tire.fy0(np.deg2rad(2.0), FZ)))
+    for comparison in comparisons:
+        np.testing.assert_allclose(np.abs(comparison.proposed.Fy[:, 0]), pure, rtol=1e-9)
+        combinator = fig30_comparison.lateral_rise(comparison.baselines["combinator"])[0]
+        proposed = fig30_comparison.lateral_rise(comparison.proposed)[0]
+        assert combinator > 0.03 * pure
+        assert combinator > 3.0 * proposed
+    default = comparisons[0]
+    assert fig30_comparison.lateral_rise(default.proposed)[0] < 0.01 * pure
