@@ -1,4 +1,41 @@
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))
+import pytest
+
+TESTS = Path(__file__).resolve().parent
+ROOT = TESTS.parent
+sys.path.insert(0, str(TESTS))
+sys.path.insert(0, str(ROOT))
+
+FMU_KINDS = ("python", "native")
+
+
+@pytest.fixture(scope="session")
+def built_fmus(tmp_path_factory):
+    """Both FMUs, built once per session by build_fmu.py into a temporary dist folder."""
+    import build_fmu
+
+    dist = tmp_path_factory.mktemp("dist")
+    built = {}
+    errors = {}
+    for kind, build in (("python", build_fmu.build_python), ("native", build_fmu.build_native)):
+        try:
+            built[kind] = build(dist)
+        except Exception as error:  # reported by the tests that need this FMU
+            errors[kind] = error
+    return built, errors
+
+
+@pytest.fixture(scope="session", params=FMU_KINDS)
+def fmu_kind(request):
+    return request.param
+
+
+@pytest.fixture(scope="session")
+def fmu_path(built_fmus, fmu_kind):
+    """Path of the FMU of the current parameter; fails the test if it could not be built."""
+    built, errors = built_fmus
+    if fmu_kind in errors:
+        raise errors[fmu_kind]
+    return built[fmu_kind]

@@ -10,9 +10,10 @@ Contract
   A bad value (non-finite, ρ ≤ 0, a Magic Formula B, C or D ≤ 0 or E > 1,
   v0 ≤ 0, negative limit slips or relaxation lengths, an unknown model
   choice, a combination the report does not define, an unreadable
-  ``tir_file``) is an error that names the variable and the value: it fails
-  initialisation, and after initialisation it rejects the step (fmi2Discard)
-  until the value is fixed.
+  ``tir_file``) is an error that names the variable and the value. At the
+  end of initialisation it is logged and initialisation fails; every step
+  after a failed initialisation is rejected. After initialisation a bad
+  tunable value rejects the step (fmi2Discard) until the value is fixed.
 * An input that is NaN or ±inf rejects the step with an error naming it.
 * λ outside [−1, 1], |α| > π/2 and v < 0 are saturated to the nearest valid
   value, with a warning each time the input leaves the valid range.
@@ -200,6 +201,9 @@ class TireCoSimulation:
 
     def step(self, step_size):
         """Advance by ``step_size`` with the inputs held; False if the step is rejected."""
+        if not self.initialized:
+            self.log(DISCARD, "step rejected: initialisation did not complete (see the error logged then)")
+            return False
         try:
             model = self._model_for_step()
             inputs = self._conditioned_inputs()

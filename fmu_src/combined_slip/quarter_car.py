@@ -106,7 +106,11 @@ class LibraryTire:
 
 
 class FmuTire:
-    """An FMU run through fmpy's FMU2Slave, one doStep per communication step."""
+    """An FMU run through fmpy's FMU2Slave, one doStep per communication step.
+
+    Parameters are set in initialisation mode. ``logger``, if given, receives
+    (status, category, message) of every FMU log message, with debug logging on.
+    """
 
     def __init__(self, fmu_path, parameters=None, instance_name="tire", logger=None):
         from fmpy import extract, read_model_description
@@ -121,7 +125,10 @@ class FmuTire:
             modelIdentifier=self.description.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
-        self.slave.instantiate(loggingOn=logger is not None, callbacks=None)
+        self._callbacks = None if logger is None else _logging_callbacks(logger)
+        self.slave.instantiate(loggingOn=logger is not None, callbacks=self._callbacks)
+        if logger is not None:
+            self.slave.setDebugLogging(True, [])
         self.slave.setupExperiment(startTime=0.0)
         self.slave.enterInitializationMode()
         self.set_parameters(parameters or {})
@@ -141,6 +148,10 @@ class FmuTire:
             else:
                 self.slave.setString([variable.valueReference], [str(value)])
 
+    def get(self, *names):
+        """Real values by name."""
+        return self.slave.getReal([self.refs[name].valueReference for name in names])
+
     def initialize(self, lam, alpha, v, Fz):
         self.slave.setReal(self._inputs, [lam, alpha, v, Fz])
         self.slave.exitInitializationMode()
@@ -151,11 +162,37 @@ class FmuTire:
         return tuple(self.slave.getReal(self._outputs))
 
     def close(self):
-        self.slave.terminate()
-        self.slave.freeInstance()
         import shutil
 
+        self.slave.terminate()
+        self.slave.freeInstance()
         shutil.rmtree(self.unzipped, ignore_errors=True)
+
+
+def _logging_callbacks(logger):
+    """fmi2CallbackFunctions that hand each message to ``logger(status, category, message)``."""
+    from ctypes import byref
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (
+        fmi2CallbackAllocateMemoryTYPE,
+        fmi2CallbackFreeMemoryTYPE,
+        fmi2CallbackFunctions,
+        fmi2CallbackLoggerTYPE,
+    )
+    from fmpy.logging import addLoggerProxy
+
+    def text(value):
+        return "" if value is None else value.decode("utf-8", "replace")
+
+    def receive(component, instance, status, category, message):
+        logger(status, text(category), text(message))
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(receive)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(callbacks))  # formats printf-style messages of C FMUs
+    return callbacks
 
 
 class Trajectory(NamedTuple):

@@ -3,6 +3,12 @@ registered one by one, and every call handed to combined_slip.cosim.
 
 The FMU ships the combined_slip package in its resources folder, which is put
 first on sys.path so that the bundled copy is the one imported.
+
+No exception may leave a slave method: pythonfmu 0.7.0 turns it into
+fmi2Fatal without releasing the Python GIL, which later crashes the importing
+process. So a failed initialisation is logged as an error and returns
+normally (pythonfmu has no way to return fmi2Error there); every later step
+is then rejected with fmi2Discard.
 """
 
 import sys
@@ -63,10 +69,17 @@ class CombinedSlipTire(Fmi2Slave):
         return set_value
 
     def exit_initialization_mode(self):
-        self.cosim.initialize()
+        try:
+            self.cosim.initialize()
+        except ValueError:
+            pass  # logged by initialize; the steps that follow are rejected
 
     def do_step(self, current_time, step_size):
-        return self.cosim.step(step_size)
+        try:
+            return self.cosim.step(step_size)
+        except Exception as error:  # any escape would crash the importer (module docstring)
+            self._log(ERROR, f"step failed: {type(error).__name__}: {error}")
+            return False
 
     def _get_fmu_state(self):
         return self.cosim.state()

@@ -1,0 +1,457 @@
+"""The fmpy suite, run on both FMUs: description, input tables, parameters, quarter car, bad input."""
+
+import math
+import subprocess
+import sys
+import sysconfig
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+import combined_slip as cs
+from combined_slip import interface, quarter_car
+from combined_slip.cosim import build_model
+from combined_slip.slips import relaxed_slip
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULTS = {v.name: v.start for v in interface.VARIABLES}
+OUTPUTS = [v.name for v in interface.VARIABLES if v.causality == "output"]
+TUNABLE = [v.name for v in interface.VARIABLES if v.variability == "tunable"]
+FMI_DISCARD, FMI_ERROR, FMI_FATAL = 2, 3, 4
+
+
+class Log(list):
+    """Collects (status, category, message) of an FMU's log."""
+
+    def __call__(self, status, category, message):
+        self.append((status, category, message))
+
+    def messages(self, status=None):
+        return [m for s, _, m in self if status is None or s == status]
+
+
+def open_tire(fmu_path, parameters=None, name="tire"):
+    log = Log()
+    return quarter_car.FmuTire(fmu_path, parameters, instance_name=name, logger=log), log
+
+
+def library_outputs(parameters, lam, alpha, v, Fz):
+    values = dict(DEFAULTS, **(parameters or {}))
+    result = build_model(values, resources=None).evaluate(lam, alpha, v, Fz)
+    return {name: getattr(result, name) for name in OUTPUTS}
+
+
+# Description and packaging.
+def test_validates_cleanly(fmu_path):
+    assert validate_fmu(str(fmu_path)) == []
+
+
+def test_description_is_the_checked_in_one(fmu_path, fmu_kind):
+    with zipfile.ZipFile(fmu_path) as archive:
+        built = archive.read("modelDescription.xml").decode("utf-8")
+    reference = (ROOT / "modelDescription" / "modelDescription.xml").read_text(encoding="utf-8")
+    if fmu_kind == "python":
+        assert built == reference
+    else:
+        normalise = interface_normaliser()
+        assert normalise(built) == normalise(reference)
+
+
+def interface_normaliser():
+    """Blanks what may differ between the two FMUs' descriptions: identifiers, tool, sources."""
+    import re
+
+    def normalise(text):
+        text = re.sub(r'guid="[^"]*"', 'guid=""', text)
+        text = re.sub(r'modelIdentifier="[^"]*"', 'modelIdentifier=""', text)
+        text = re.sub(r'generationTool="[^"]*"', 'generationTool=""', text)
+        text = re.sub(r'needsExecutionTool="[^"]*"', 'needsExecutionTool=""', text)
+        text = re.sub(r"\s*<SourceFiles>.*?</SourceFiles>", "", text, flags=re.S)
+        text = re.sub(r"(<CoSimulation[^>]*)>\s*</CoSimulation>", r"\1/>", text)
+        return text
+
+    return normalise
+
+
+def test_description_declares_units_types_and_enumerations(fmu_path):
+    description = read_model_description(str(fmu_path))
+    units = {unit.name: unit for unit in description.unitDefinitions}
+    assert {"rad", "N", "N.m", "m/s", "m", "1"} <= set(units)
+    assert [d.name for d in units["rad"].displayUnits] == ["deg"]
+    assert units["rad"].displayUnits[0].factor == pytest.approx(180 / math.pi)
+    variables = {v.name: v for v in description.modelVariables}
+    assert variables["alpha"].declaredType.unit == "rad" and variables["alpha"].declaredType.displayUnit == "deg"
+    assert variables["Fx"].declaredType.unit == "N" and variables["Mz"].declaredType.unit == "N.m"
+    assert variables["v"].declaredType.unit == "m/s"
+    assert (variables["lambda"].min, variables["lambda"].max) == ("-1.0", "1.0")
+    assert variables["sliding"].type == "Enumeration" and variables["sliding"].start == "3"
+    items = [item.name for item in variables["sliding"].declaredType.items]
+    assert items == ["deformation", "region", "velocity", "velocity_component"]
+    assert description.coSimulation.canGetAndSetFMUstate and description.coSimulation.canSerializeFMUstate
+    unknowns = [u.variable.name for u in description.initialUnknowns]
+    assert unknowns == OUTPUTS and [u.variable.name for u in description.outputs] == OUTPUTS
+
+
+# Input tables through simulate_fmu.
+def input_table(h=0.01):
+    """A λ sweep from −1 to 1 at several α, v and Fz, one row per communication step."""
+    lam = np.linspace(-1.0, 1.0, 41)
+    rows = []
+    for alpha in np.radians([0.0, 2.0, 8.0, 25.0]):
+        for v in (0.0, 10.0, 30.0):
+            for Fz in (0.0, 2500.0, 7000.0):
+                rows += [(l, alpha, v, Fz) for l in lam]
+    table = np.zeros(len(rows), dtype=[("time", float), ("lambda", float), ("alpha", float), ("v", float), ("Fz", float)])
+    table["time"] = np.arange(len(rows)) * h
+    for index, name in enumerate(("lambda", "alpha", "v", "Fz")):
+        table[name] = [row[index] for row in rows]
+    return table
+
+
+@pytest.mark.parametrize(
+    "parameters",
+    [{}, dict(adhesion=2, sliding=2, friction=3, rho_x=1.4, rho_y=0.8, driving_correction=False, carcass_compensation=False)],
+    ids=["defaults", "region-mdr"],
+)
+def test_input_table_matches_the_library(fmu_path, parameters):
+    table = input_table()
+    h = 0.01
+    result = simulate_fmu(
+        str(fmu_path), start_time=0.0, stop_time=table["time"][-1], step_size=h, output_interval=h,
+        input=table, output=["lambda", "alpha", "v", "Fz"] + OUTPUTS, start_values=parameters,
+    )
+    # Each recorded row holds the inputs applied over the step that produced its outputs.
+    expected = library_outputs(parameters, result["lambda"], result["alpha"], result["v"], result["Fz"])
+    assert len(result) == len(table)
+    for name in OUTPUTS:
+        np.testing.assert_allclose(result[name], expected[name], rtol=1e-12, atol=1e-9 * 7000.0, err_msg=name)
+        assert np.all(np.isfinite(result[name]))
+
+
+NEW_VALUES = {
+    "rho_x": 1.5, "rho_y": 0.7, "Bx": 12.0, "Cx": 1.6, "Dx": 1.1, "Ex": 0.5, "By": 9.0, "Cy": 1.5, "Dy": 0.85,
+    "Ey": 0.2, "Bz": 6.0, "Cz": 2.0, "Dz": 0.02, "Ez": -1.0, "v0": 25.0, "limit_slip_x": 0.1, "limit_slip_y": 0.25,
+    "sigma_x": 0.3, "sigma_y": 0.5,
+}
+
+
+def test_every_tunable_parameter_has_a_new_value():
+    assert sorted(NEW_VALUES) == sorted(TUNABLE)
+
+
+@pytest.mark.parametrize("name", sorted(NEW_VALUES))
+def test_tunable_parameter_changes_mid_run(fmu_path, name):
+    """A parameter set between steps acts on the next step as the library says."""
+    lam, alpha, v, Fz, h = 0.12, np.radians(6.0), 14.0, 4200.0, 0.01
+    tire, log = open_tire(fmu_path)
+    try:
+        tire.initialize(lam, alpha, v, Fz)
+        before = tire.step(0.0, h, lam, alpha, v, Fz)
+        tire.set_parameters({name: NEW_VALUES[name]})
+        after = np.array(tire.step(h, h, 0.3 * lam, 2.0 * alpha, v, Fz))
+        outputs = np.array(tire.get(*OUTPUTS))
+    finally:
+        tire.close()
+    assert not np.allclose(after, before, rtol=1e-6)
+    if name in ("sigma_x", "sigma_y"):
+        # The lag starts from the slips of the first step and relaxes towards the new inputs.
+        lagged_lam = relaxed_slip(lam, 0.3 * lam, v, h, NEW_VALUES.get("sigma_x", 0) if name == "sigma_x" else 0.0)
+        lagged_alpha = relaxed_slip(alpha, 2.0 * alpha, v, h, NEW_VALUES["sigma_y"] if name == "sigma_y" else 0.0)
+        expected = library_outputs({}, lagged_lam, lagged_alpha, v, Fz)
+    else:
+        expected = library_outputs({name: NEW_VALUES[name]}, 0.3 * lam, 2.0 * alpha, v, Fz)
+    np.testing.assert_allclose(outputs, [float(expected[n]) for n in OUTPUTS], rtol=1e-12, atol=1e-9 * Fz)
+
+
+# The quarter-car master loop.
+def run_car(tire_unit, **manoeuvre):
+    try:
+        return quarter_car.run(tire_unit, manoeuvre=quarter_car.Manoeuvre(**manoeuvre))
+    finally:
+        tire_unit.close()
+
+
+@pytest.fixture(scope="module")
+def library_runs():
+    peak = quarter_car.peak_slip(cs.MagicFormulaTire(), 4000.0)
+    scenarios = {
+        "locked": dict(),
+        "slip": dict(controller="slip", target_slip=peak),
+        "turn": dict(slip_angle=math.radians(4.0)),
+    }
+    return scenarios, {name: run_car(quarter_car.LibraryTire(), **kw) for name, kw in scenarios.items()}
+
+
+def test_quarter_car_matches_the_library_loop(fmu_path, library_runs):
+    scenarios, expected = library_runs
+    for name, manoeuvre in scenarios.items():
+        tire, log = open_tire(fmu_path, name=name)
+        run = run_car(tire, **manoeuvre)
+        reference = expected[name]
+        assert run.time.shape == reference.time.shape, name
+        for field in run._fields:
+            values = getattr(run, field)
+            assert np.all(np.isfinite(values)), (name, field)
+            np.testing.assert_allclose(values, getattr(reference, field), rtol=1e-9, atol=1e-9 * 4000.0, err_msg=f"{name} {field}")
+        assert not log.messages(FMI_DISCARD) and not log.messages(FMI_ERROR)
+
+
+def test_quarter_car_physics(library_runs):
+    """Stopping distances within the peak/sliding friction bounds, ABS shorter, Fy collapses when locked."""
+    _, runs = library_runs
+    tire = cs.MagicFormulaTire()
+    manoeuvre = quarter_car.Manoeuvre()
+    lam = np.linspace(0.0, 1.0, 10001)
+    peak = float(np.max(-tire.fx0(lam, 1.0)))
+    sliding = float(np.min(-tire.fx0(lam[lam > 0.5], 1.0)))  # the locked-wheel friction, at any speed up to v0
+    shortest, longest = quarter_car.stopping_distance_bounds(manoeuvre.initial_speed, peak, sliding)
+    ramp = manoeuvre.initial_speed * manoeuvre.torque_rise_time  # covered while the brake torque builds up
+    for name in ("locked", "slip", "turn"):
+        assert shortest < runs[name].stopping_distance < longest + ramp, name
+    assert runs["slip"].stopping_distance < runs["locked"].stopping_distance - 1.0
+    locked = runs["locked"]
+    assert np.ptp(locked.Fz) > 1000.0  # the bump makes the load dynamic
+    assert np.max(locked.slip) == 1.0  # the wheel locks
+    slip_control = runs["slip"]
+    settled = slip_control.time > 0.5
+    assert np.all(np.abs(slip_control.slip[settled & (slip_control.speed > 3.0)] - quarter_car.peak_slip(tire, 4000.0)) < 0.05)
+    turn = runs["turn"]
+    rolling = np.max(np.abs(turn.Fy[turn.slip < 0.01]))
+    locked_fy = np.max(np.abs(turn.Fy[(turn.slip == 1.0) & (turn.speed > 5.0)]))
+    assert locked_fy < 0.25 * rolling
+
+
+# Bad input: a status and a message, never a crash or a NaN.
+def test_nan_input_rejects_the_step_and_names_it(fmu_path):
+    tire, log = open_tire(fmu_path)
+    try:
+        tire.initialize(0.1, 0.02, 10.0, 4000.0)
+        good = tire.step(0.0, 0.01, 0.1, 0.02, 10.0, 4000.0)
+        for name, inputs in (("lambda", (math.nan, 0.02, 10.0, 4000.0)), ("alpha", (0.1, math.inf, 10.0, 4000.0)),
+                             ("v", (0.1, 0.02, -math.inf, 4000.0)), ("Fz", (0.1, 0.02, 10.0, math.nan))):
+            with pytest.raises(FMICallException) as failure:
+                tire.step(0.01, 0.01, *inputs)
+            assert failure.value.status in (FMI_DISCARD, FMI_ERROR)
+            assert any(name in m and ("nan" in m or "inf" in m) for m in log.messages())
+            assert tire.get("Fx", "Fy", "Mz") == list(good)  # outputs unchanged
+        assert tire.step(0.02, 0.01, 0.1, 0.02, 10.0, 4000.0) == good  # and it recovers
+    finally:
+        tire.close()
+
+
+@pytest.mark.parametrize(
+    "name,value,saturated",
+    [("lambda", 1.7, 1.0), ("lambda", -3.0, -1.0), ("alpha", 2.0, math.pi / 2), ("alpha", -1.6, -math.pi / 2), ("v", -4.0, 0.0)],
+)
+def test_out_of_range_inputs_saturate_with_a_warning(fmu_path, name, value, saturated):
+    inputs = {"lambda": 0.1, "alpha": 0.05, "v": 10.0, "Fz": 4000.0}
+    tire, log = open_tire(fmu_path)
+    try:
+        tire.initialize(*inputs.values())
+        outputs = tire.step(0.0, 0.01, *dict(inputs, **{name: value}).values())
+        tire.step(0.01, 0.01, *dict(inputs, **{name: value}).values())
+    finally:
+        tire.close()
+    expected = library_outputs({}, *dict(inputs, **{name: saturated}).values())
+    np.testing.assert_allclose(outputs, [float(expected[n]) for n in ("Fx", "Fy", "Mz")], rtol=1e-12, atol=1e-9)
+    warnings = [m for m in log.messages(1) if name in m and repr(value) in m]
+    assert len(warnings) == 1  # once when the input leaves its range, not every step
+
+
+def test_wheel_off_the_ground_gives_zero_forces_without_complaint(fmu_path):
+    tire, log = open_tire(fmu_path)
+    try:
+        tire.initialize(0.2, 0.1, 10.0, -500.0)
+        assert tire.step(0.0, 0.01, 0.2, 0.1, 10.0, -500.0) == (0.0, 0.0, 0.0)
+        assert tire.step(0.01, 0.01, 0.2, 0.1, 10.0, 0.0) == (0.0, 0.0, 0.0)
+        assert tire.get("psi") == [0.0]
+    finally:
+        tire.close()
+    assert not log
+
+
+def assert_initialisation_fails(tire, log, *expected_text):
+    """Initialisation fails: fmi2Error from the native FMU, an error logged by both.
+
+    The pythonfmu FMU cannot return a status from initialisation (its
+    exceptions become fmi2Fatal and crash the importer later), so it logs
+    the error then and rejects the first step with fmi2Discard instead.
+    """
+    try:
+        tire.initialize(0.1, 0.02, 10.0, 4000.0)
+    except FMICallException as failure:
+        assert failure.status == FMI_ERROR
+    else:
+        with pytest.raises(FMICallException) as failure:
+            tire.step(0.0, 0.01, 0.1, 0.02, 10.0, 4000.0)
+        assert failure.value.status == FMI_DISCARD
+    errors = log.messages(FMI_ERROR)
+    assert any(all(text in m for text in expected_text) for m in errors), errors
+    assert all(np.isfinite(tire.get(*OUTPUTS)))
+
+
+@pytest.mark.parametrize(
+    "name,value",
+    [("rho_x", 0.0), ("rho_y", -1.0), ("Cx", 0.0), ("By", -3.0), ("Dz", math.nan), ("Ex", 1.5), ("v0", 0.0),
+     ("limit_slip_y", -0.1), ("sigma_x", -1.0), ("Bx", math.inf)],
+)
+def test_invalid_parameter_fails_initialisation(fmu_path, name, value):
+    tire, log = open_tire(fmu_path, {name: value})
+    try:
+        assert_initialisation_fails(tire, log, name, repr(value))
+    finally:
+        tire.close()
+
+
+def test_undefined_combination_fails_initialisation(fmu_path):
+    tire, log = open_tire(fmu_path, {"sliding": 1, "friction": 1})  # deformation sliding, collinear friction
+    try:
+        assert_initialisation_fails(tire, log, "slip-projection friction only")
+    finally:
+        tire.close()
+
+
+@pytest.mark.parametrize("name,value", [("rho_x", -2.0), ("Cy", 0.0), ("Ez", math.nan), ("sigma_y", -0.5)])
+def test_invalid_tunable_parameter_rejects_steps_until_fixed(fmu_path, name, value):
+    tire, log = open_tire(fmu_path)
+    try:
+        tire.initialize(0.1, 0.02, 10.0, 4000.0)
+        good = tire.step(0.0, 0.01, 0.1, 0.02, 10.0, 4000.0)
+        tire.set_parameters({name: value})
+        with pytest.raises(FMICallException) as failure:
+            tire.step(0.01, 0.01, 0.1, 0.02, 10.0, 4000.0)
+        assert failure.value.status == FMI_DISCARD
+        assert any(name in m and repr(value) in m for m in log.messages(FMI_DISCARD))
+        assert tire.get("Fx", "Fy", "Mz") == list(good)
+        tire.set_parameters({name: DEFAULTS[name]})
+        assert tire.step(0.01, 0.01, 0.1, 0.02, 10.0, 4000.0) == good
+    finally:
+        tire.close()
+
+
+def test_log_messages_reach_fmpy_only_with_debug_logging(fmu_path):
+    printed = subprocess.run(
+        [sys.executable, "-c", (
+            "from combined_slip.quarter_car import FmuTire\n"
+            f"tire = FmuTire({str(fmu_path)!r})\n"
+            "tire.initialize(5.0, 0.0, 10.0, 4000.0)\n"
+            "tire.step(0.0, 0.01, 5.0, 0.0, 10.0, 4000.0)\n"
+            "tire.close()\n"
+        )],
+        capture_output=True, text=True, check=True,
+    )
+    assert "saturated" not in printed.stdout + printed.stderr
+    tire, log = open_tire(fmu_path)
+    try:
+        tire.initialize(5.0, 0.0, 10.0, 4000.0)
+    finally:
+        tire.close()
+    assert [category for _, category, m in log if "saturated" in m] == ["logStatusWarning"]
+
+
+# State, reset and instances.
+def relaxing_tire(fmu_path):
+    tire, log = open_tire(fmu_path, {"sigma_x": 0.4, "sigma_y": 0.6})
+    tire.initialize(0.0, 0.0, 20.0, 4000.0)
+    return tire
+
+
+def test_state_round_trip_reproduces_the_next_step_bit_for_bit(fmu_path):
+    tire = relaxing_tire(fmu_path)
+    try:
+        for k in range(5):
+            tire.step(0.01 * k, 0.01, 0.15, 0.08, 20.0, 4000.0)
+        state = tire.slave.getFMUState()
+        first = [tire.step(0.05, 0.01, 0.15, 0.08, 20.0, 4000.0) for _ in range(3)]
+        tire.slave.setFMUState(state)
+        again = [tire.step(0.05, 0.01, 0.15, 0.08, 20.0, 4000.0) for _ in range(3)]
+        serialized = tire.slave.serializeFMUState(state)
+        tire.slave.freeFMUState(state)
+        restored = tire.slave.deserializeFMUState(serialized)
+        tire.slave.setFMUState(restored)
+        tire.slave.freeFMUState(restored)
+        once_more = [tire.step(0.05, 0.01, 0.15, 0.08, 20.0, 4000.0) for _ in range(3)]
+    finally:
+        tire.close()
+    assert first == again == once_more
+    assert first[0] != first[1]  # the lag is still relaxing, so the state matters
+
+
+def test_relaxation_lags_the_slip_exactly_and_is_stable_at_any_step(fmu_path):
+    sigma, v = 0.5, 20.0
+    tire, _ = open_tire(fmu_path, {"sigma_x": sigma})
+    try:
+        for h in (1e-4, 0.01, 1.0, 100.0):
+            tire.initialize(0.0, 0.0, v, 4000.0)
+            lagged = relaxed_slip(0.0, 0.08, v, h, sigma)
+            Fx = tire.step(0.0, h, 0.08, 0.0, v, 4000.0)[0]
+            assert Fx == pytest.approx(float(library_outputs({}, lagged, 0.0, v, 4000.0)["Fx"]), rel=1e-12)
+            tire.slave.reset()
+            tire.slave.setupExperiment(startTime=0.0)
+            tire.slave.enterInitializationMode()
+            tire.set_parameters({"sigma_x": sigma})
+        tire.initialize(0.0, 0.0, v, 4000.0)
+        standing = tire.step(0.0, 10.0, 0.08, 0.0, 0.0, 4000.0)  # v = 0: the lag holds
+        assert standing[0] == 0.0
+    finally:
+        tire.close()
+
+
+def test_reset_returns_to_the_initial_state(fmu_path):
+    tire, _ = open_tire(fmu_path, {"rho_x": 1.3, "sigma_x": 0.4})
+    try:
+        tire.initialize(0.1, 0.0, 15.0, 4000.0)
+        tire.step(0.0, 0.01, 0.3, 0.1, 15.0, 4000.0)
+        tire.slave.reset()
+        tire.slave.setupExperiment(startTime=0.0)
+        tire.slave.enterInitializationMode()
+        values = tire.get("rho_x", "sigma_x", "lambda", "Fx")
+        tire.initialize(0.1, 0.0, 15.0, 4000.0)
+        after_reset = tire.get("Fx")[0]
+    finally:
+        tire.close()
+    assert values[:3] == [1.0, 0.0, 0.0]
+    assert after_reset == pytest.approx(float(library_outputs({}, 0.1, 0.0, 15.0, 4000.0)["Fx"]), rel=1e-12)
+
+
+def test_instances_with_different_parameters_stay_independent(fmu_path):
+    first, _ = open_tire(fmu_path, {"Dx": 1.0}, name="front")
+    second, _ = open_tire(fmu_path, {"Dx": 0.5, "sigma_x": 0.3}, name="rear")
+    try:
+        first.initialize(0.1, 0.0, 10.0, 4000.0)
+        second.initialize(0.0, 0.0, 10.0, 4000.0)
+        for k in range(3):
+            a = first.step(0.01 * k, 0.01, 0.1, 0.0, 10.0, 4000.0)
+            b = second.step(0.01 * k, 0.01, 0.1, 0.0, 10.0, 4000.0)
+    finally:
+        first.close()
+        second.close()
+    assert a[0] == pytest.approx(float(library_outputs({"Dx": 1.0}, 0.1, 0.0, 10.0, 4000.0)["Fx"]), rel=1e-12)
+    assert abs(b[0]) < 0.6 * abs(a[0])
+
+
+def test_runs_without_this_repository_on_the_path(fmu_path, tmp_path):
+    """The FMU carries its model: an importer needs numpy, fmpy and the FMU, not this package."""
+    site_packages = sysconfig.get_paths()["purelib"]
+    script = tmp_path / "run.py"
+    script.write_text(
+        "import sys\n"
+        "from fmpy import simulate_fmu\n"
+        f"r = simulate_fmu({str(fmu_path)!r}, stop_time=0.01, step_size=0.01, start_values={{'lambda': 0.1, 'v': 10.0, 'Fz': 4000.0}})\n"
+        "print(repr(float(r['Fx'][-1])))\n"
+        "import importlib.util\n"
+        "spec = importlib.util.find_spec('combined_slip')\n"
+        "print('bundled' if spec is None or 'resources' in str(spec.origin) else spec.origin)\n"
+    )
+    # -S skips site-packages' .pth files, which is where the editable install of this repository lives.
+    env = {"PYTHONPATH": site_packages, "PATH": "/usr/bin:/bin"}
+    done = subprocess.run([sys.executable, "-S", str(script)], capture_output=True, text=True, env=env, cwd=tmp_path, timeout=120)
+    assert done.returncode == 0, done.stderr
+    fx, where = done.stdout.split()
+    assert float(fx) == pytest.approx(float(library_outputs({}, 0.1, 0.0, 10.0, 4000.0)["Fx"]), rel=1e-12)
+    assert where == "bundled"
