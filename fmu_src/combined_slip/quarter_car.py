@@ -49,7 +49,9 @@ class Manoeuvre:
 
     ``controller`` is "locked" (brake torque ramps to ``max_torque`` and locks
     the wheel) or "slip" (a PI controller on the brake torque holds λ at
-    ``target_slip``).
+    ``target_slip``; like an ABS it stops regulating below
+    ``control_min_speed``, where λ reacts too fast for its gains, and holds
+    its last torque).
     """
 
     initial_speed: float = 25.0  # m/s
@@ -60,6 +62,7 @@ class Manoeuvre:
     target_slip: float = 0.12
     gain_p: float = 20000.0  # N·m per unit slip error
     gain_i: float = 200000.0  # N·m per unit slip error and second
+    control_min_speed: float = 3.0  # m/s
     step: float = 0.001  # s
     stop_speed: float = 0.5  # m/s
     max_time: float = 10.0  # s
@@ -259,6 +262,7 @@ def run(tire, car=QuarterCar(), manoeuvre=Manoeuvre()):
     z_body = z_wheel = 0.0
     w_body = w_wheel = 0.0
     slip_error_integral = 0.0
+    torque = 0.0
     time = 0.0
     rows = []
 
@@ -275,9 +279,10 @@ def run(tire, car=QuarterCar(), manoeuvre=Manoeuvre()):
     tire.initialize(lam, alpha, speed, Fz)
     while speed > manoeuvre.stop_speed and time < manoeuvre.max_time:
         lam, Fz = tire_inputs()
+        regulating = manoeuvre.controller == "slip" and speed >= manoeuvre.control_min_speed
         if manoeuvre.controller == "locked":
             torque = manoeuvre.max_torque * min(time / manoeuvre.torque_rise_time, 1.0)
-        else:
+        elif regulating:
             error = manoeuvre.target_slip - lam
             torque = manoeuvre.gain_p * error + manoeuvre.gain_i * slip_error_integral
             torque = min(max(torque, 0.0), manoeuvre.max_torque)
@@ -294,7 +299,7 @@ def run(tire, car=QuarterCar(), manoeuvre=Manoeuvre()):
         w_wheel += h * (Fz - suspension - car.unsprung_mass * car.gravity) / car.unsprung_mass
         speed = max(speed + h * speed_rate, 0.0)
         omega = max(omega + h * omega_rate, 0.0)  # the brake holds a locked wheel
-        if manoeuvre.controller == "slip":
+        if regulating:
             slip_error_integral += h * (manoeuvre.target_slip - lam)
         x += h * speed
         z_body += h * w_body

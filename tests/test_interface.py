@@ -1,0 +1,69 @@
+"""The one interface declaration and what is generated from it."""
+
+import math
+
+import pytest
+
+import build_fmu
+import combined_slip as cs
+from combined_slip import interface
+from combined_slip.pure_slip.magic_formula import DEFAULT_X, DEFAULT_Y, DEFAULT_Z
+
+
+def test_checked_in_description_is_the_generated_one():
+    assert build_fmu.CHECKED_IN.read_text(encoding="utf-8") == build_fmu.python_description()
+
+
+def test_readme_tables_are_the_generated_ones():
+    text = build_fmu.README.read_text(encoding="utf-8")
+    start = text.index(build_fmu.TABLE_START)
+    end = text.index(build_fmu.TABLE_END) + len(build_fmu.TABLE_END)
+    assert text[start:end] == build_fmu.readme_tables()
+
+
+def test_variables_are_unique_and_starts_lie_in_their_ranges():
+    names = [v.name for v in interface.VARIABLES]
+    assert len(names) == len(set(names))
+    for variable in interface.VARIABLES:
+        if variable.kind == "Real" and variable.start is not None:
+            assert variable.min is None or variable.start >= variable.min, variable.name
+            assert variable.max is None or variable.start <= variable.max, variable.name
+        if variable.causality == "output":
+            assert variable.start is None and variable.initial == "calculated"
+
+
+def test_defaults_are_the_library_defaults():
+    start = {v.name: v.start for v in interface.VARIABLES}
+    for channel, mf in (("x", DEFAULT_X), ("y", DEFAULT_Y), ("z", DEFAULT_Z)):
+        assert [start[f"{f}{channel}"] for f in "BCDE"] == [mf.B, mf.C, mf.D, mf.E]
+    model = cs.CombinedSlip()
+    assert interface.enumeration_item("AdhesionModel", start["adhesion"]) == model.adhesion
+    assert interface.enumeration_item("SlidingModel", start["sliding"]) == model.sliding
+    assert interface.enumeration_item("FrictionModel", start["friction"]) == model.friction
+    assert start["v0"] == model.v0 and start["rho_x"] == model.rho_x and start["rho_y"] == model.rho_y
+    assert start["driving_correction"] is model.driving_correction
+    assert start["carcass_compensation"] is model.carcass_compensation
+
+
+def test_enumerations_name_the_library_choices():
+    items = {name: [item for item, _, _ in values] for name, values in interface.ENUMERATIONS.items()}
+    assert items["AdhesionModel"] == list(cs.ADHESION_MODELS)
+    assert items["SlidingModel"] == list(cs.SLIDING_MODELS)
+    assert items["FrictionModel"] == list(cs.FRICTION_MODELS)
+    with pytest.raises(KeyError):
+        interface.enumeration_item("SlidingModel", 9)
+
+
+def test_units_and_display_units():
+    assert interface.UNITS["rad"][1] == {"deg": 180.0 / math.pi}
+    real = [v for v in interface.VARIABLES if v.kind == "Real"]
+    assert {v.name: v.unit for v in real if v.causality != "parameter"} == {
+        "lambda": "1", "alpha": "rad", "v": "m/s", "Fz": "N", "Fx": "N", "Fy": "N", "Mz": "N.m",
+        "Fx_adhesion": "N", "Fx_sliding": "N", "Fy_adhesion": "N", "Fy_sliding": "N",
+        "Mz_lateral": "N.m", "Mz_deformation": "N.m", "psi": "1",
+    }
+    assert interface.BY_NAME["alpha"].display_unit == "deg"
+
+
+def test_guid_depends_on_the_identifier_and_is_stable():
+    assert interface.guid("A") == interface.guid("A") != interface.guid("B")
