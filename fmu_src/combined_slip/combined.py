@@ -138,10 +138,15 @@ def limit_slips_of(pure_slip, Fz, carcass_compensation=True, explicit=None):
 
 
 def _require(value, name, condition, message):
-    if not np.all(condition):
-        bad = np.asarray(value)[~np.asarray(condition)] if np.ndim(value) else value
-        first = np.ravel(bad)[0] if np.ndim(bad) else bad
-        raise ValueError(f"{name} {message}, got {first!r}")
+    """ValueError naming ``name`` and its first offending value unless ``condition`` holds everywhere."""
+    condition = np.asarray(condition)
+    if condition.ndim == 0 and condition:
+        return
+    if condition.ndim and condition.all():
+        return
+    bad = np.asarray(value)[~condition] if np.ndim(value) else value
+    first = np.ravel(bad)[0] if np.ndim(bad) else bad
+    raise ValueError(f"{name} {message}, got {first!r}")
 
 
 class CombinedSlip:

@@ -41,6 +41,7 @@ MODEL_PARAMETERS = MF_PARAMETERS + (
     "rho_x", "rho_y", "v0", "limit_slip_x", "limit_slip_y",
     "adhesion", "sliding", "friction", "driving_correction", "carcass_compensation", "tir_file",
 )
+CHECKED_PARAMETERS = MODEL_PARAMETERS + ("sigma_x", "sigma_y")
 INPUTS = tuple(v.name for v in interface.VARIABLES if v.causality == "input")
 OUTPUTS = tuple(v.name for v in interface.VARIABLES if v.causality == "output")
 HALF_PI = 0.5 * math.pi
@@ -152,12 +153,12 @@ class TireCoSimulation:
         return self.lagged is not None
 
     def _model_for_step(self):
-        """The model of the current parameters, rebuilt when they change."""
-        problems = parameter_problems(self.values)
-        if problems:
-            raise ParameterError("; ".join(problems))
-        key = tuple(self.values[name] for name in MODEL_PARAMETERS)
+        """The model of the current parameters, checked and rebuilt when they change."""
+        key = tuple(self.values[name] for name in CHECKED_PARAMETERS)
         if key != self._model_key:
+            problems = parameter_problems(self.values)
+            if problems:
+                raise ParameterError("; ".join(problems))
             self._model = build_model(self.values, self.resources)
             self._model_key = key
         return self._model
