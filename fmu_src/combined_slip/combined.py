@@ -49,12 +49,11 @@ patch slides, so that a locked wheel still slides against its slip velocity.
 This is the role the weighting Gyκ plays for SVy in Magic Formula 5.2.
 """
 
-from typing import NamedTuple
-
 import numpy as np
 
 from .partition import (
     FRICTION_MODELS,
+    CombinedSlipResult,
     adhesion_denominator,
     adhesion_fraction,
     adhesive_trail,
@@ -71,25 +70,6 @@ SLIDING_MODELS = ("deformation", "region", "velocity", "velocity_component")
 PROJECTION_ONLY_SLIDING = ("deformation", "velocity_component")
 DEFAULT_REFERENCE_SPEED = 10.0
 BLOCK_SIZE = 16384  # points per block of a large evaluation
-
-
-class CombinedSlipResult(NamedTuple):
-    """Combined forces (N) and aligning moment (N·m) with the parts behind them.
-
-    ``psi`` is the normalised slip ψ(σx, σy) of (33), saturated at 1: below 1
-    a fraction 1 − ψ of the contact length adheres, at 1 it all slides.
-    """
-
-    Fx: np.ndarray
-    Fy: np.ndarray
-    Mz: np.ndarray
-    Fx_adhesion: np.ndarray
-    Fx_sliding: np.ndarray
-    Fy_adhesion: np.ndarray
-    Fy_sliding: np.ndarray
-    Mz_lateral: np.ndarray
-    Mz_deformation: np.ndarray
-    psi: np.ndarray
 
 
 def secant_slope(force, slip, stiffness):
@@ -391,23 +371,8 @@ class CombinedSlip:
             Fay = Fay + offsets[1] * lateral_weight
             Mz_lateral = Mz_lateral + offsets[2] * lateral_weight
 
-        # Every part is finite at the substitute load, so masking by multiplication is
-        # safe; it also gives every part the full broadcast shape.
-        Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi = (
-            part * on_ground for part in (Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi)
-        )
-        return CombinedSlipResult(
-            Fx=Fax + Fsx,
-            Fy=Fay + Fsy,
-            Mz=Mz_lateral + Mz_deformation,
-            Fx_adhesion=Fax,
-            Fx_sliding=Fsx,
-            Fy_adhesion=Fay,
-            Fy_sliding=Fsy,
-            Mz_lateral=Mz_lateral,
-            Mz_deformation=Mz_deformation,
-            psi=psi,
-        )
+        # Every part is finite at the substitute load of an unloaded wheel.
+        return CombinedSlipResult.from_parts(Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi, on_ground)
 
 
 def _longitudinal_slip(variant, kin, speed_ratio, limit_x):

@@ -17,6 +17,7 @@ import numpy as np
 from .brush import BrushTire
 from .magic_formula import MagicFormula, MagicFormulaTire
 from .table import TabulatedTire
+from .tir import TirError, TirTire, TirWarning, read_tir
 
 __all__ = [
     "PureSlipModel",
@@ -24,6 +25,10 @@ __all__ = [
     "MagicFormulaTire",
     "BrushTire",
     "TabulatedTire",
+    "TirTire",
+    "read_tir",
+    "TirError",
+    "TirWarning",
     "curve_offsets",
 ]
 

@@ -7,33 +7,17 @@ reproduce when fed with these pure-slip curves.
 """
 
 from dataclasses import dataclass
-from typing import NamedTuple
-
 import numpy as np
 
 from ..partition import (
     FRICTION_MODELS,
+    CombinedSlipResult,
     adhesive_trail,
     sliding_direction,
     sliding_load_fraction,
     sliding_torque_polynomial,
 )
 from ..slips import kinematics
-
-
-class BrushForces(NamedTuple):
-    """Combined brush-model forces (N) and moments (N·m), (36), (48), (57)-(64)."""
-
-    Fx: np.ndarray
-    Fy: np.ndarray
-    Mz: np.ndarray
-    Fx_adhesion: np.ndarray
-    Fx_sliding: np.ndarray
-    Fy_adhesion: np.ndarray
-    Fy_sliding: np.ndarray
-    Mz_lateral: np.ndarray
-    Mz_deformation: np.ndarray
-    psi: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -118,22 +102,7 @@ class BrushTire:
             + 1.2 * compliance * self.mu_sx * self.mu_sy * a * sin_f * cos_f * load**2
             * sliding_torque_polynomial(psi)  # (62)
         )
-        parts = [Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi]
-        Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi = (
-            np.where(on_ground, part, 0.0) for part in parts
-        )
-        return BrushForces(
-            Fx=Fax + Fsx,
-            Fy=Fay + Fsy,
-            Mz=Mz_lateral + Mz_deformation,
-            Fx_adhesion=Fax,
-            Fx_sliding=Fsx,
-            Fy_adhesion=Fay,
-            Fy_sliding=Fsy,
-            Mz_lateral=Mz_lateral,
-            Mz_deformation=Mz_deformation,
-            psi=psi,
-        )
+        return CombinedSlipResult.from_parts(Fax, Fsx, Fay, Fsy, Mz_lateral, Mz_deformation, psi, on_ground)
 
     def fx0(self, lam, Fz):
         """Pure longitudinal force F0x(λ), (52a) at α = 0."""
