@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CombinedSlipTire" guid="{0473b8b0-1847-590d-9231-dea1fbbf3b82}" description="Gäfvert–Svendenius semi-empirical combined-slip tire model (Lund 2003, ISRN LUTFD2/TFRT--7606--SE): Fx, Fy and Mz from pure-slip Magic Formula curves through the brush model. Report axes: x forward, y right, z down; lambda &gt; 0 braking." version="0.1.0" license="BSD-3-Clause" generationTool="combined-slip 0.1.0 build_fmu.py with pythonfmu 0.7.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CombinedSlipTire" guid="{e5d00eb9-9fef-55bb-91b9-91596fd381b1}" description="Gäfvert–Svendenius semi-empirical combined-slip tire model (Lund 2003, ISRN LUTFD2/TFRT--7606--SE): Fx, Fy and Mz from pure-slip Magic Formula curves through the brush model. Report axes: x forward, y right, z down; lambda &gt; 0 braking." version="0.1.0" license="BSD-3-Clause" generationTool="combined-slip 0.1.0 build_fmu.py with pythonfmu 0.7.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CombinedSlipTire" needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -165,8 +165,8 @@
     <ScalarVariable name="Ez" valueReference="27" description="Magic Formula curvature factor E of z (12), &lt;= 1" causality="parameter" variability="tunable">
       <Real declaredType="Coefficient" max="1.0" start="-2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="v0" valueReference="28" description="Speed at which the pure-slip curves hold, &gt; 0 (Section 5.3)" causality="parameter" variability="tunable">
-      <Real declaredType="Velocity" min="0.0" start="10.0"/>
+    <ScalarVariable name="v0" valueReference="28" description="Speed at which the pure-slip curves hold (Section 5.3); 0 takes the tir_file's LONGVL, or 10 m/s for the constant coefficients" causality="parameter" variability="tunable">
+      <Real declaredType="Velocity" min="0.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="limit_slip_x" valueReference="29" description="Longitudinal limit slip sigma_x0; 0 derives it by (94a)" causality="parameter" variability="tunable">
       <Real declaredType="Slip" min="0.0" start="0.0"/>

@@ -297,7 +297,7 @@ def assert_initialisation_fails(tire, log, *expected_text):
 
 @pytest.mark.parametrize(
     "name,value",
-    [("rho_x", 0.0), ("rho_y", -1.0), ("Cx", 0.0), ("By", -3.0), ("Dz", math.nan), ("Ex", 1.5), ("v0", 0.0),
+    [("rho_x", 0.0), ("rho_y", -1.0), ("Cx", 0.0), ("By", -3.0), ("Dz", math.nan), ("Ex", 1.5), ("v0", -1.0),
      ("limit_slip_y", -0.1), ("sigma_x", -1.0), ("Bx", math.inf)],
 )
 def test_invalid_parameter_fails_initialisation(fmu_path, name, value):

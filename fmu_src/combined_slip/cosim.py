@@ -8,7 +8,7 @@ Contract
 --------
 * Parameters are checked when initialisation ends and before every step.
   A bad value (non-finite, ρ ≤ 0, a Magic Formula B, C or D ≤ 0 or E > 1,
-  v0 ≤ 0, negative limit slips or relaxation lengths, an unknown model
+  negative v0, limit slips or relaxation lengths, an unknown model
   choice, a combination the report does not define, an unreadable
   ``tir_file``) is an error that names the variable and the value. At the
   end of initialisation it is logged and initialisation fails; every step
@@ -72,11 +72,11 @@ def parameter_problems(values):
             problems.append(f"parameter {name} = {value!r} {requirement}")
 
     finite = math.isfinite
-    for name in ("rho_x", "rho_y", "v0") + tuple(f"{f}{c}" for c in "xyz" for f in "BCD"):
+    for name in ("rho_x", "rho_y") + tuple(f"{f}{c}" for c in "xyz" for f in "BCD"):
         check(name, lambda x: finite(x) and x > 0.0, "must be finite and > 0")
     for channel in "xyz":
         check(f"E{channel}", lambda x: finite(x) and x <= 1.0, "must be finite and <= 1")
-    for name in ("limit_slip_x", "limit_slip_y", "sigma_x", "sigma_y"):
+    for name in ("v0", "limit_slip_x", "limit_slip_y", "sigma_x", "sigma_y"):
         check(name, lambda x: finite(x) and x >= 0.0, "must be finite and >= 0")
     for name, enumeration in (("adhesion", "AdhesionModel"), ("sliding", "SlidingModel"), ("friction", "FrictionModel")):
         valid = [value for _, value, _ in interface.ENUMERATIONS[enumeration]]
@@ -111,7 +111,7 @@ def build_model(values, resources=None):
             pure_slip,
             rho_x=values["rho_x"],
             rho_y=values["rho_y"],
-            v0=values["v0"],
+            v0=values["v0"] or None,
             driving_correction=bool(values["driving_correction"]),
             carcass_compensation=bool(values["carcass_compensation"]),
             limit_slips=limits,

@@ -154,7 +154,12 @@ VARIABLES = [
     *_mf("x", DEFAULT_X, "force"),
     *_mf("y", DEFAULT_Y, "force"),
     *_mf("z", DEFAULT_Z, "moment"),
-    _tunable("v0", "Velocity", 10.0, "Speed at which the pure-slip curves hold, > 0 (Section 5.3)", min=0.0),
+    _tunable(
+        "v0", "Velocity", 0.0,
+        "Speed at which the pure-slip curves hold (Section 5.3); 0 takes the tir_file's LONGVL, or 10 m/s "
+        "for the constant coefficients",
+        min=0.0,
+    ),
     _tunable("limit_slip_x", "Slip", 0.0, "Longitudinal limit slip sigma_x0; 0 derives it by (94a)", min=0.0),
     _tunable("limit_slip_y", "Slip", 0.0, "Lateral limit slip sigma_y0; 0 derives it by (105) or (94b)", min=0.0),
     _tunable("sigma_x", "Length", 0.0, "Longitudinal relaxation length of the slip lag (11); 0 is steady state", min=0.0),
