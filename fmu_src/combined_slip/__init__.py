@@ -32,6 +32,7 @@ from .combined import (
     CombinedSlipResult,
     derived_limit_slips,
 )
+from .mf_combined import MagicFormulaCombined
 from .partition import FRICTION_MODELS
 from .pure_slip import (
     BrushTire,
@@ -39,6 +40,8 @@ from .pure_slip import (
     MagicFormulaTire,
     PureSlipModel,
     TabulatedTire,
+    TirTire,
+    read_tir,
 )
 
 __all__ = [
@@ -54,4 +57,7 @@ __all__ = [
     "MagicFormulaTire",
     "PureSlipModel",
     "TabulatedTire",
+    "TirTire",
+    "read_tir",
+    "MagicFormulaCombined",
 ]

@@ -1,0 +1,151 @@
+"""Magic Formula 5.2 combined-slip weighting functions, a baseline for .tir files.
+
+The MF's own answer to combined slip: each pure-slip force of a
+:class:`~combined_slip.pure_slip.TirTire` is scaled by a cosine-shaped
+weighting function of the other slip, and the lateral force gains the
+κ-induced side force SVyκ. Pacejka, *Tire and Vehicle Dynamics*, 2nd ed.
+(2006), (4.E50)-(4.E67), at zero camber and in ISO axes:
+
+* Fx = Gxα·Fx0(κ), (4.E50), with
+  Gxα = cos[Cxα arctan{Bxα αs − Exα(Bxα αs − arctan(Bxα αs))}] / Gxα0,
+  αs = α* + SHxα, Gxα0 the same at αs = SHxα, (4.E51)-(4.E53),
+  Bxα = RBX1·cos[arctan(RBX2·κ)]·LXAL, Cxα = RCX1, Exα = REX1 + REX2·dfz ≤ 1,
+  SHxα = RHX1, (4.E54)-(4.E57);
+* Fy = Gyκ·Fy0(α*) + SVyκ, (4.E58), with
+  Gyκ = cos[Cyκ arctan{Byκ κs − Eyκ(Byκ κs − arctan(Byκ κs))}] / Gyκ0,
+  κs = κ + SHyκ, (4.E59)-(4.E61),
+  Byκ = RBY1·cos[arctan{RBY2(α* − RBY3)}]·LYKA, Cyκ = RCY1,
+  Eyκ = REY1 + REY2·dfz ≤ 1, SHyκ = RHY1 + RHY2·dfz, (4.E62)-(4.E65);
+* SVyκ = DVyκ·sin[RVY5·arctan(RVY6·κ)]·LVYKA,
+  DVyκ = μy·Fz·(RVY1 + RVY2·dfz)·cos[arctan(RVY4·α*)], (4.E66)-(4.E67),
+  with μy = (PDY1 + PDY2·dfz)·LMUY the signed friction of Fy0.
+
+MF 6.1 has the same functions with extra camber terms (RBX3, RBY4, RVY3)
+that vanish at γ = 0, so MF 6.1 files are handled too. The speed v is not
+used. SVyκ is a vertical shift of the lateral force and is dropped with
+the tyre's shifts (``TirTire(..., shifts=False)``). The weightings are 1
+at pure slip, so the forces reduce exactly to the file's pure-slip curves
+there (Fx at α = 0, Fy at λ = 0).
+
+The result follows the report's sign convention through the same
+:mod:`~combined_slip.conventions` map as the tyre: κ = −λ, α_ISO = −α,
+Fx = Fx_ISO, Fy = −Fy_ISO.
+"""
+
+import numpy as np
+
+from .baselines import BaselineResult
+from .conventions import from_iso, to_iso
+from .pure_slip.tir import TirTire
+
+__all__ = ["MagicFormulaCombined", "REQUIRED_COMBINED", "OPTIONAL_COMBINED"]
+
+_LONG = "LONGITUDINAL_COEFFICIENTS"
+_LAT = "LATERAL_COEFFICIENTS"
+# Slope and shape factors: without them a file has no fitted combined slip.
+REQUIRED_COMBINED = (
+    ("RBX1", _LONG), ("RBX2", _LONG), ("RCX1", _LONG),
+    ("RBY1", _LAT), ("RBY2", _LAT), ("RCY1", _LAT),
+)
+# Curvature, shift and κ-induced side-force terms, 0 when absent (their neutral value).
+OPTIONAL_COMBINED = (
+    ("REX1", _LONG), ("REX2", _LONG), ("RHX1", _LONG),
+    ("RBY3", _LAT), ("REY1", _LAT), ("REY2", _LAT), ("RHY1", _LAT), ("RHY2", _LAT),
+    ("RVY1", _LAT), ("RVY2", _LAT), ("RVY4", _LAT), ("RVY5", _LAT), ("RVY6", _LAT),
+)
+_SCALING = ("LXAL", "LYKA", "LVYKA")
+
+
+def _weighting(B, C, E, x, shift):
+    """cos[C arctan{Bx − E(Bx − arctan Bx)}] normalised to 1 at x = shift, (4.E51), (4.E59)."""
+    bx = B * x
+    bs = B * shift
+    return np.cos(C * np.arctan(bx - E * (bx - np.arctan(bx)))) / np.cos(
+        C * np.arctan(bs - E * (bs - np.arctan(bs)))
+    )
+
+
+class MagicFormulaCombined:
+    """MF 5.2 combined slip on a .tir file's pure-slip curves.
+
+    Parameters
+    ----------
+    tir_tire : TirTire, TirFile, str or os.PathLike
+        The tyre; a file or path is read into ``TirTire(source)``.
+
+    Raises
+    ------
+    ValueError
+        When the file has no fitted combined-slip coefficients (any of
+        RBX1, RBX2, RCX1, RBY1, RBY2, RCY1 missing); the message names them.
+    """
+
+    def __init__(self, tir_tire):
+        if not isinstance(tir_tire, TirTire):
+            tir_tire = TirTire(tir_tire)
+        self.pure_slip = tir_tire
+        tir = tir_tire.tir
+        missing = [key for key, section in REQUIRED_COMBINED if tir.value(key, section, None) is None]
+        if missing:
+            raise ValueError(
+                f"{tir.path} has no combined-slip coefficients ({', '.join(missing)} missing): "
+                "MagicFormulaCombined needs a Magic Formula file with fitted combined slip"
+            )
+        r = {}
+        for key, section in REQUIRED_COMBINED + OPTIONAL_COMBINED:
+            value = tir.value(key, section, 0.0)
+            r[key] = tir.number(key, section) if not isinstance(value, float) else value
+        for key in _SCALING:
+            value = tir.value(key, "SCALING_COEFFICIENTS", 1.0)
+            r[key] = tir.number(key, "SCALING_COEFFICIENTS") if not isinstance(value, float) else value
+        self._r = r
+
+    def __repr__(self):
+        return f"MagicFormulaCombined({self.pure_slip!r})"
+
+    def evaluate(self, lam, alpha, v, Fz):
+        """Combined (Fx, Fy) in N at slip (λ, α), speed v (unused) and load Fz.
+
+        Parameters
+        ----------
+        lam : array_like
+            Longitudinal slip λ, > 0 braking.
+        alpha : array_like
+            Slip angle α in rad.
+        v : array_like
+            Wheel-centre speed in m/s; not used by the MF.
+        Fz : array_like
+            Normal load in N; Fz ≤ 0 gives zero force.
+
+        Returns
+        -------
+        BaselineResult
+            Fx and Fy in the report's axes, broadcast over the inputs.
+        """
+        r = self._r
+        tire = self.pure_slip
+        lam, alpha, Fz = (np.asarray(x, dtype=float) for x in (lam, alpha, Fz))
+        kappa, alpha_iso, _, _, _ = to_iso(lam, alpha, 0.0, 0.0, 0.0)
+        load, dfz = tire._load(Fz)
+        a = np.tan(alpha_iso)  # α*, (4.E3)
+
+        fx0 = tire._fx_iso(kappa, load)
+        B = r["RBX1"] * np.cos(np.arctan(r["RBX2"] * kappa)) * r["LXAL"]
+        E = np.minimum(r["REX1"] + r["REX2"] * dfz, 1.0)
+        Fx = _weighting(B, r["RCX1"], E, a + r["RHX1"], r["RHX1"]) * fx0
+
+        y = tire._lateral(load)
+        fy0 = tire._fy_iso_terms(alpha_iso, y)
+        B = r["RBY1"] * np.cos(np.arctan(r["RBY2"] * (a - r["RBY3"]))) * r["LYKA"]
+        E = np.minimum(r["REY1"] + r["REY2"] * dfz, 1.0)
+        shift = r["RHY1"] + r["RHY2"] * dfz
+        Fy = _weighting(B, r["RCY1"], E, kappa + shift, shift) * fy0
+        if tire.shifts:
+            c = tire._c
+            mu_y = (c["PDY1"] + c["PDY2"] * dfz) * c["LMUY"]
+            D = mu_y * load * (r["RVY1"] + r["RVY2"] * dfz) * np.cos(np.arctan(r["RVY4"] * a))
+            Fy = Fy + D * np.sin(r["RVY5"] * np.arctan(r["RVY6"] * kappa)) * r["LVYKA"]
+
+        _, _, Fx, Fy, _ = from_iso(kappa, alpha_iso, Fx, Fy, 0.0)
+        shape = np.broadcast_shapes(lam.shape, alpha.shape, Fz.shape)
+        return BaselineResult(np.broadcast_to(Fx, shape).copy(), np.broadcast_to(Fy, shape).copy())

@@ -1,0 +1,104 @@
+/*
+ * Magic Formula tyre property files (.tir) for the native FMU.
+ *
+ * The C twin of combined_slip.pure_slip.tir: the same reader (sections,
+ * KEY = value lines, $ and ! comments, quoted strings, numbers with an
+ * e/E/d/D exponent, table sections, [UNITS]) with the same checks and the
+ * same error messages, "<file>: line <n>: <key>: <what>", and the same
+ * pure-slip MF 5.2 / MF 6.1 curves at zero camber and nominal pressure,
+ * written with the same formulas in the same order of operations. See the
+ * Python module's docstring for the equations, the units handled and what
+ * shifts = 0 drops.
+ *
+ * All curves are in the report's axes (lam > 0 braking, alpha > 0 gives
+ * Fy < 0, Mz has the sign of alpha at small slip); the file's ISO/TYDEX
+ * quantities are converted at the interface: kappa = -lam,
+ * alpha_ISO = -alpha, Fy = -Fy_ISO, Mz = -Mz_ISO.
+ *
+ * C99, libc and libm only. There is no global mutable state: a TirModel is
+ * a plain struct of doubles and flags without heap pointers, so several
+ * models (different files) can be loaded and evaluated side by side and
+ * from several threads. Numbers are parsed without depending on the C
+ * locale's decimal point.
+ *
+ * Warnings: an unknown FITTYP or PROPERTY_FILE_FORMAT (or neither given)
+ * does not fail the load. tir_load then writes the warning text into
+ * model->warning (one message per line, '\n'-separated, same wording as
+ * the Python TirWarning); it is the empty string when there is nothing to
+ * report. The FMU layer should log it after a successful load.
+ */
+#ifndef COMBINED_SLIP_TIR_H
+#define COMBINED_SLIP_TIR_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TIR_WARNING_SIZE 1024   /* bytes of TirModel.warning */
+#define TIR_MAX_LINE_LENGTH 4000 /* characters per line, without the line end */
+
+/* Magic Formula version the curves are evaluated with. */
+enum TirFamily { TIR_MF52 = 52, TIR_MF61 = 61 };
+
+/* The coefficients of the pure-slip curves, in the order of the checks
+ * (combined_slip.pure_slip.tir.COEFFICIENTS). Values are SI after [UNITS]. */
+enum TirCoefficient {
+    TIR_LONGVL, TIR_UNLOADED_RADIUS, TIR_FNOMIN,
+    TIR_LFZO, TIR_LCX, TIR_LMUX, TIR_LEX, TIR_LKX, TIR_LHX, TIR_LVX,
+    TIR_LCY, TIR_LMUY, TIR_LEY, TIR_LKY, TIR_LHY, TIR_LVY, TIR_LTR, TIR_LRES,
+    TIR_PCX1, TIR_PDX1, TIR_PDX2, TIR_PEX1, TIR_PEX2, TIR_PEX3, TIR_PEX4,
+    TIR_PKX1, TIR_PKX2, TIR_PKX3, TIR_PHX1, TIR_PHX2, TIR_PVX1, TIR_PVX2,
+    TIR_PCY1, TIR_PDY1, TIR_PDY2, TIR_PEY1, TIR_PEY2, TIR_PEY3, TIR_PKY1, TIR_PKY2,
+    TIR_PKY4, TIR_PHY1, TIR_PHY2, TIR_PVY1, TIR_PVY2,
+    TIR_QBZ1, TIR_QBZ2, TIR_QBZ3, TIR_QBZ9, TIR_QBZ10,
+    TIR_QCZ1, TIR_QDZ1, TIR_QDZ2, TIR_QDZ6, TIR_QDZ7, TIR_QEZ1, TIR_QEZ2, TIR_QEZ3,
+    TIR_QEZ4, TIR_QHZ1, TIR_QHZ2,
+    TIR_N_COEFFICIENTS
+};
+
+typedef struct TirModel {
+    int family;                        /* TIR_MF52 or TIR_MF61 */
+    int shifts;                        /* 1: keep SHx, SVx, SHy, SVy, SHt, Mzr; 0: drop them */
+    double coef[TIR_N_COEFFICIENTS];   /* indexed by enum TirCoefficient, defaults filled in */
+    double fz0;                        /* Fz0' = LFZO * FNOMIN, N */
+    double ky_power;                   /* 2 (MF 5.2) or PKY4 (MF 6.1) in Ky's sin(p arctan(...)) */
+    double lmux_v, lmuy_v;             /* friction scaling of the vertical shifts, lambda'_mu */
+    char warning[TIR_WARNING_SIZE];    /* load warnings, '\n'-separated; "" if none */
+} TirModel;
+
+/* Read a .tir file into *model. Returns 0 on success. On failure returns
+ * nonzero and writes "<file>: line <n>: <key>: <what>" into error (if
+ * error_size > 0); *model is then zeroed. shifts: nonzero keeps the file's
+ * shifts and residual torque, 0 drops them. */
+int tir_load(const char *path, int shifts, TirModel *model, char *error, size_t error_size);
+
+/* Pure-slip curves, report convention, N and N*m; alpha in rad; Fz < 0 is 0.
+ * These and the functions below take a model that tir_load filled in. */
+double tir_fx0(const TirModel *m, double lam, double Fz);
+double tir_fy0(const TirModel *m, double alpha, double Fz);
+double tir_mz0(const TirModel *m, double alpha, double Fz);
+
+/* Exact slopes at zero slip: C_lambda = -dFx0/dlam, C_alpha = -dFy0/dalpha,
+ * C_z = dMz0/dalpha. */
+void tir_stiffness(const TirModel *m, double Fz, double *c_lambda, double *c_alpha, double *c_z);
+
+/* Peak force magnitudes |Dx|, |Dy| (|D| sin(C pi/2) for a shape factor C < 1). */
+void tir_peaks(const TirModel *m, double Fz, double *fx_peak, double *fy_peak);
+
+/* Values of the curves at zero slip (all zero with shifts = 0). */
+void tir_offsets(const TirModel *m, double Fz, double *fx, double *fy, double *mz);
+
+/* LONGVL in m/s, the reference speed v0. */
+double tir_reference_speed(const TirModel *m);
+
+/* FNOMIN * LFZO in N, and UNLOADED_RADIUS in m. */
+double tir_nominal_load(const TirModel *m);
+double tir_unloaded_radius(const TirModel *m);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* COMBINED_SLIP_TIR_H */
