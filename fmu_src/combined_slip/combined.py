@@ -280,11 +280,12 @@ class CombinedSlip:
 
     def _evaluate_block(self, lam, alpha, v, Fz):
         """:meth:`evaluate` on validated inputs."""
-        on_ground = np.broadcast_to(Fz > 0.0, np.broadcast_shapes(lam.shape, alpha.shape, v.shape, Fz.shape))
-        load = np.where(Fz > 0.0, Fz, 1.0)
         pure = self.pure_slip
+        on_ground = np.broadcast_to(Fz > 0.0, np.broadcast_shapes(lam.shape, alpha.shape, v.shape, Fz.shape))
+        # An unloaded wheel is evaluated at a load where the curves are regular, then zeroed.
+        load = np.where(Fz > 0.0, Fz, getattr(pure, "nominal_load", 1.0))
         c_lambda, c_alpha, c_z = pure.stiffness(load)
-        for name, value in (("C_lambda", c_lambda), ("C_alpha", c_alpha), ("C_z", c_z)):
+        for name, value in (("C_lambda", c_lambda), ("C_alpha", c_alpha)):
             _require(value, f"pure-slip stiffness {name}", value > 0.0, "must be > 0")
         limit_x, limit_y = self.limit_slips_at(load)
         for name, value in (("sigma_x0", limit_x), ("sigma_y0", limit_y)):
@@ -343,7 +344,9 @@ class CombinedSlip:
         Fsy = -mu_y * sliding_load * sin_f
 
         # Aligning moment M'z, Property 14 with errata 3, on region-invariant slips.
-        half_length = 3.0 * c_z / c_alpha  # (142)
+        # (142); an aligning stiffness ≤ 0 (a residual torque that outweighs the
+        # trail, as .tir curves have at loads of a few N) gives no contact length.
+        half_length = 3.0 * np.maximum(c_z, 0.0) / c_alpha
         slip, fy_region = lateral_curve("region")
         mz_region = pure.mz0(slip.alpha0, load)
         if offsets is not None:

@@ -47,6 +47,9 @@ class PureSlipModel(Protocol):
     reference_speed : float
         Speed v0 in m/s at which the curves were measured; the default for
         :class:`~combined_slip.CombinedSlip`'s ``v0``.
+    nominal_load : float
+        A load in N at which the curves are regular; an unloaded wheel
+        (Fz ≤ 0) is evaluated there before its forces are zeroed. 1 N if absent.
     limit_slips(Fz) -> (σx°, σy°)
         The limit slips (32), for models that know them; others get theirs
         from (94a) and (105).
@@ -62,7 +65,7 @@ class PureSlipModel(Protocol):
         """Pure aligning moment M0z(α) in N·m, at λ = 0; α in rad."""
 
     def stiffness(self, Fz):
-        """Slopes at zero slip (Cλ, Cα, Cz), all > 0, (8) and (66).
+        """Slopes at zero slip (Cλ, Cα, Cz), (8) and (66); Cλ, Cα > 0.
 
         Cλ = −∂F0x/∂λ in N, Cα = −∂F0y/∂α in N/rad, Cz = ∂M0z/∂α in N·m/rad,
         each the exact derivative of the curve at zero slip.
