@@ -1,0 +1,888 @@
+/* FMI 2.0 co-simulation interface of the native combined-slip tire.
+ *
+ * A thin layer over tire.h: it checks each call against the FMI state
+ * machine, checks pointers and value references, moves values across the
+ * boundary and turns runtime messages into logger calls.
+ *
+ * Phases and the calls each allows (a subset of FMI 2.0 section 4.2.4;
+ * fmi2Discard from doStep leaves the instance in step mode, so that a
+ * master can correct the rejected input or parameter and step again, as
+ * the co-simulation contract of cosim.py has it):
+ *
+ *   instantiated --enterInitializationMode--> initialization
+ *   initialization --exitInitializationMode--> step      (or error on failure)
+ *   step or error --terminate--> terminated
+ *   any --reset--> instantiated
+ *
+ * (FMI 2.0 lists only reset and free for the error phase; terminate is
+ * accepted there too so that a master's usual clean-up, terminate then
+ * free, works after a failed initialisation.)
+ *
+ * A call outside its phases returns fmi2Error with a message and changes
+ * nothing. So do unknown value references, a wrong variable type, setting an
+ * output or a fixed parameter after initialisation, and NULL pointers. */
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2_api.h"
+#include "tire.h"
+#include "variables.h"
+
+#define MESSAGE_SIZE 2048
+#define INSTANCE_TAG 0x43535449u /* identifies live instances and FMU states */
+#define STATE_TAG 0x43535453u
+
+typedef enum {
+    PHASE_INSTANTIATED = 1 << 0,
+    PHASE_INITIALIZATION = 1 << 1,
+    PHASE_STEP = 1 << 2,
+    PHASE_TERMINATED = 1 << 3,
+    PHASE_ERROR = 1 << 4
+} Phase;
+
+#define ANY_PHASE (PHASE_INSTANTIATED | PHASE_INITIALIZATION | PHASE_STEP | PHASE_TERMINATED | PHASE_ERROR)
+#define PHASES_GET (PHASE_INITIALIZATION | PHASE_STEP | PHASE_TERMINATED | PHASE_ERROR)
+#define PHASES_SET (PHASE_INSTANTIATED | PHASE_INITIALIZATION | PHASE_STEP)
+#define PHASES_STATUS (PHASE_STEP | PHASE_TERMINATED)
+
+typedef struct {
+    unsigned tag;
+    Phase phase;
+    char *name;
+    fmi2CallbackLogger logger;
+    fmi2ComponentEnvironment environment;
+    int logging_on;
+    int category_on[LOG_CATEGORY_COUNT];
+    double time; /* the last communication point reached */
+    Tire tire;
+} Instance;
+
+/* An fmi2FMUstate. */
+typedef struct {
+    unsigned tag;
+    Phase phase;
+    double time;
+    TireValues values;
+} SavedState;
+
+/* ---- Logging ---- */
+
+static const char *phase_name(Phase phase)
+{
+    switch (phase) {
+    case PHASE_INSTANTIATED:
+        return "instantiated";
+    case PHASE_INITIALIZATION:
+        return "initialization mode";
+    case PHASE_STEP:
+        return "step mode";
+    case PHASE_TERMINATED:
+        return "terminated";
+    default:
+        return "error";
+    }
+}
+
+static LogCategory category_of(fmi2Status status)
+{
+    switch (status) {
+    case fmi2Warning:
+        return LOG_logStatusWarning;
+    case fmi2Discard:
+        return LOG_logStatusDiscard;
+    case fmi2Error:
+        return LOG_logStatusError;
+    case fmi2Fatal:
+        return LOG_logStatusFatal;
+    default:
+        return LOG_logAll;
+    }
+}
+
+/* The logger takes a printf format, so a '%' of the message (a percent-encoded
+ * path, say) is doubled. */
+static void emit(fmi2CallbackLogger logger, fmi2ComponentEnvironment environment, const char *name,
+                 fmi2Status status, const char *message)
+{
+    char escaped[2 * MESSAGE_SIZE];
+    size_t i, length = 0;
+    for (i = 0; message[i] && length + 2 < sizeof escaped; i++) {
+        if (message[i] == '%')
+            escaped[length++] = '%';
+        escaped[length++] = message[i];
+    }
+    escaped[length] = '\0';
+    logger(environment, name, status, LOG_CATEGORY_NAMES[category_of(status)], escaped);
+}
+
+/* Errors always reach the logger; other messages when debug logging is on for their category. */
+static int passes_filter(const Instance *instance, fmi2Status status)
+{
+    if (!instance->logger)
+        return 0;
+    if (status >= fmi2Error)
+        return 1;
+    return instance->logging_on && (instance->category_on[category_of(status)] || instance->category_on[LOG_logAll]);
+}
+
+static void log_message(const Instance *instance, fmi2Status status, const char *format, ...)
+{
+    char message[MESSAGE_SIZE];
+    va_list arguments;
+    if (!passes_filter(instance, status))
+        return;
+    va_start(arguments, format);
+    vsnprintf(message, sizeof message, format, arguments);
+    va_end(arguments);
+    emit(instance->logger, instance->environment, instance->name, status, message);
+}
+
+static void log_tire_message(void *context, TireStatus status, const char *message)
+{
+    static const fmi2Status statuses[] = {fmi2OK, fmi2Warning, fmi2Discard, fmi2Error};
+    log_message(context, statuses[status], "%s", message);
+}
+
+/* ---- Call checks ---- */
+
+static Instance *instance_of(fmi2Component c)
+{
+    Instance *instance = c;
+    return instance && instance->tag == INSTANCE_TAG ? instance : NULL;
+}
+
+/* The instance of ``c`` if ``function`` may be called in its phase, else NULL (logged). */
+static Instance *enter(fmi2Component c, const char *function, unsigned phases)
+{
+    Instance *instance = instance_of(c);
+    if (!instance)
+        return NULL;
+    if (instance->phase & phases)
+        return instance;
+    log_message(instance, fmi2Error, "%s must not be called in %s (illegal call sequence)", function,
+                phase_name(instance->phase));
+    return NULL;
+}
+
+static fmi2Status null_argument(const Instance *instance, const char *function, const char *argument)
+{
+    log_message(instance, fmi2Error, "%s: %s must not be NULL", function, argument);
+    return fmi2Error;
+}
+
+static const char *kind_name(VariableKind kind)
+{
+    static const char *const names[] = {"Real", "Integer", "Boolean", "String", "Enumeration"};
+    return names[kind];
+}
+
+#define KIND_BIT(kind) (1u << (kind))
+#define REAL_KINDS KIND_BIT(KIND_REAL)
+#define INTEGER_KINDS (KIND_BIT(KIND_INTEGER) | KIND_BIT(KIND_ENUMERATION))
+#define BOOLEAN_KINDS KIND_BIT(KIND_BOOLEAN)
+#define STRING_KINDS KIND_BIT(KIND_STRING)
+
+/* 0 if ``vr`` names a variable of one of ``kinds``; else logged. */
+static int check_reference(const Instance *instance, const char *function, fmi2ValueReference vr, unsigned kinds)
+{
+    if (vr >= VARIABLE_COUNT) {
+        log_message(instance, fmi2Error, "%s: unknown value reference %u", function, vr);
+        return 1;
+    }
+    if (!(kinds & KIND_BIT(VARIABLE_INFO[vr].kind))) {
+        log_message(instance, fmi2Error, "%s: variable %s (value reference %u) is of type %s", function,
+                    VARIABLE_INFO[vr].name, vr, kind_name(VARIABLE_INFO[vr].kind));
+        return 1;
+    }
+    return 0;
+}
+
+/* The current value of a variable as Python's repr writes it, for messages. */
+static void format_value(const Instance *instance, ValueReference vr, char *text, size_t size)
+{
+    const TireValues *values = &instance->tire.values;
+    switch (VARIABLE_INFO[vr].kind) {
+    case KIND_REAL:
+        tire_format_real(values->real[vr], text, size);
+        break;
+    case KIND_STRING:
+        snprintf(text, size, "'%s'", values->string[vr]);
+        break;
+    case KIND_BOOLEAN:
+        snprintf(text, size, "%s", values->integer[vr] ? "True" : "False");
+        break;
+    default:
+        snprintf(text, size, "%d", values->integer[vr]);
+        break;
+    }
+}
+
+/* 0 if the variable may be set now; else logged. */
+static int check_settable(const Instance *instance, const char *function, fmi2ValueReference vr)
+{
+    const VariableInfo *info = &VARIABLE_INFO[vr];
+    char kept[256];
+    if (info->causality == CAUSALITY_OUTPUT) {
+        log_message(instance, fmi2Error, "%s: %s is an output and cannot be set", function, info->name);
+        return 1;
+    }
+    if (info->variability == VARIABILITY_FIXED && instance->phase == PHASE_STEP) {
+        format_value(instance, vr, kept, sizeof kept);
+        log_message(instance, fmi2Error, "fixed parameter %s cannot change after initialisation; kept %s", info->name,
+                    kept);
+        return 1;
+    }
+    return 0;
+}
+
+/* Pointers, references and settability of a whole set call, before any value changes. */
+static int check_set_call(const Instance *instance, const char *function, const fmi2ValueReference vr[], size_t nvr,
+                          const void *value, unsigned kinds)
+{
+    size_t i;
+    if (nvr == 0)
+        return 0;
+    if (!vr || !value) {
+        null_argument(instance, function, vr ? "value" : "vr");
+        return 1;
+    }
+    for (i = 0; i < nvr; i++)
+        if (check_reference(instance, function, vr[i], kinds) || check_settable(instance, function, vr[i]))
+            return 1;
+    return 0;
+}
+
+static int check_get_call(const Instance *instance, const char *function, const fmi2ValueReference vr[], size_t nvr,
+                          const void *value, unsigned kinds)
+{
+    size_t i;
+    if (nvr == 0)
+        return 0;
+    if (!vr || !value) {
+        null_argument(instance, function, vr ? "value" : "vr");
+        return 1;
+    }
+    for (i = 0; i < nvr; i++)
+        if (check_reference(instance, function, vr[i], kinds))
+            return 1;
+    return 0;
+}
+
+/* ---- Library, instance and phase functions ---- */
+
+const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+
+const char *fmi2GetVersion(void) { return fmi2Version; }
+
+static char *copy_text(const char *text)
+{
+    char *copy = malloc(strlen(text) + 1);
+    if (copy)
+        strcpy(copy, text);
+    return copy;
+}
+
+static void log_before_instance(const fmi2CallbackFunctions *functions, const char *name, const char *message)
+{
+    if (functions->logger)
+        emit(functions->logger, functions->componentEnvironment, name ? name : "", fmi2Error, message);
+}
+
+static int enable_all_categories(Instance *instance, int on)
+{
+    size_t i;
+    for (i = 0; i < LOG_CATEGORY_COUNT; i++)
+        instance->category_on[i] = on;
+    return on;
+}
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn)
+{
+    char message[MESSAGE_SIZE];
+    char *resources = NULL;
+    Instance *instance;
+    (void)visible;
+    if (!functions)
+        return NULL;
+    if (!instanceName) {
+        log_before_instance(functions, instanceName, "fmi2Instantiate: instanceName must not be NULL");
+        return NULL;
+    }
+    if (fmuType != fmi2CoSimulation) {
+        log_before_instance(functions, instanceName, "fmi2Instantiate: this FMU supports co-simulation only");
+        return NULL;
+    }
+    if (!fmuGUID || strcmp(fmuGUID, FMU_GUID) != 0) {
+        snprintf(message, sizeof message, "fmi2Instantiate: GUID %s does not match this FMU's %s",
+                 fmuGUID ? fmuGUID : "NULL", FMU_GUID);
+        log_before_instance(functions, instanceName, message);
+        return NULL;
+    }
+    if (fmuResourceLocation && strncmp(fmuResourceLocation, "file:", 5) == 0
+        && !(resources = tire_path_from_file_uri(fmuResourceLocation))) {
+        log_before_instance(functions, instanceName, "fmi2Instantiate: out of memory");
+        return NULL;
+    }
+    instance = calloc(1, sizeof *instance);
+    if (!instance || !(instance->name = copy_text(instanceName))
+        || tire_create(&instance->tire, resources, log_tire_message, instance)) {
+        if (instance)
+            free(instance->name);
+        free(instance);
+        free(resources);
+        log_before_instance(functions, instanceName, "fmi2Instantiate: out of memory");
+        return NULL;
+    }
+    free(resources);
+    instance->tag = INSTANCE_TAG;
+    instance->phase = PHASE_INSTANTIATED;
+    instance->logger = functions->logger;
+    instance->environment = functions->componentEnvironment;
+    instance->logging_on = enable_all_categories(instance, loggingOn != fmi2False);
+    return instance;
+}
+
+void fmi2FreeInstance(fmi2Component c)
+{
+    Instance *instance = instance_of(c);
+    if (!instance)
+        return;
+    tire_destroy(&instance->tire);
+    free(instance->name);
+    instance->tag = 0;
+    free(instance);
+}
+
+static int category_index(const char *name)
+{
+    int i;
+    for (i = 0; i < LOG_CATEGORY_COUNT; i++)
+        if (strcmp(name, LOG_CATEGORY_NAMES[i]) == 0)
+            return i;
+    return -1;
+}
+
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
+                               const fmi2String categories[])
+{
+    Instance *instance = enter(c, "fmi2SetDebugLogging", ANY_PHASE);
+    fmi2Status status = fmi2OK;
+    size_t i;
+    if (!instance)
+        return fmi2Error;
+    if (nCategories > 0 && !categories)
+        return null_argument(instance, "fmi2SetDebugLogging", "categories");
+    instance->logging_on = loggingOn != fmi2False;
+    enable_all_categories(instance, nCategories == 0);
+    for (i = 0; i < nCategories; i++) {
+        int index = categories[i] ? category_index(categories[i]) : -1;
+        if (index < 0) {
+            log_message(instance, fmi2Error, "fmi2SetDebugLogging: unknown log category %s",
+                        categories[i] ? categories[i] : "NULL");
+            status = fmi2Error;
+        } else {
+            instance->category_on[index] = 1;
+        }
+    }
+    return status;
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
+                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
+{
+    Instance *instance = enter(c, "fmi2SetupExperiment", PHASE_INSTANTIATED);
+    (void)toleranceDefined, (void)tolerance, (void)stopTimeDefined, (void)stopTime;
+    if (!instance)
+        return fmi2Error;
+    instance->time = startTime;
+    return fmi2OK;
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component c)
+{
+    Instance *instance = enter(c, "fmi2EnterInitializationMode", PHASE_INSTANTIATED);
+    if (!instance)
+        return fmi2Error;
+    instance->phase = PHASE_INITIALIZATION;
+    return fmi2OK;
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c)
+{
+    Instance *instance = enter(c, "fmi2ExitInitializationMode", PHASE_INITIALIZATION);
+    if (!instance)
+        return fmi2Error;
+    if (tire_initialize(&instance->tire) != TIRE_OK) {
+        instance->phase = PHASE_ERROR;
+        return fmi2Error;
+    }
+    instance->phase = PHASE_STEP;
+    return fmi2OK;
+}
+
+fmi2Status fmi2Terminate(fmi2Component c)
+{
+    Instance *instance = enter(c, "fmi2Terminate", PHASE_STEP | PHASE_ERROR);
+    if (!instance)
+        return fmi2Error;
+    instance->phase = PHASE_TERMINATED;
+    return fmi2OK;
+}
+
+fmi2Status fmi2Reset(fmi2Component c)
+{
+    Instance *instance = enter(c, "fmi2Reset", ANY_PHASE);
+    if (!instance)
+        return fmi2Error;
+    if (tire_reset(&instance->tire)) {
+        instance->phase = PHASE_ERROR;
+        log_message(instance, fmi2Fatal, "fmi2Reset: out of memory");
+        return fmi2Fatal;
+    }
+    instance->phase = PHASE_INSTANTIATED;
+    instance->time = 0.0;
+    return fmi2OK;
+}
+
+/* ---- Getting and setting variables ---- */
+
+fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
+{
+    Instance *instance = enter(c, "fmi2GetReal", PHASES_GET);
+    size_t i;
+    if (!instance || check_get_call(instance, "fmi2GetReal", vr, nvr, value, REAL_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        value[i] = instance->tire.values.real[vr[i]];
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[])
+{
+    Instance *instance = enter(c, "fmi2GetInteger", PHASES_GET);
+    size_t i;
+    if (!instance || check_get_call(instance, "fmi2GetInteger", vr, nvr, value, INTEGER_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        value[i] = instance->tire.values.integer[vr[i]];
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[])
+{
+    Instance *instance = enter(c, "fmi2GetBoolean", PHASES_GET);
+    size_t i;
+    if (!instance || check_get_call(instance, "fmi2GetBoolean", vr, nvr, value, BOOLEAN_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        value[i] = instance->tire.values.integer[vr[i]] ? fmi2True : fmi2False;
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[])
+{
+    Instance *instance = enter(c, "fmi2GetString", PHASES_GET);
+    size_t i;
+    if (!instance || check_get_call(instance, "fmi2GetString", vr, nvr, value, STRING_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        value[i] = instance->tire.values.string[vr[i]];
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
+{
+    Instance *instance = enter(c, "fmi2SetReal", PHASES_SET);
+    size_t i;
+    if (!instance || check_set_call(instance, "fmi2SetReal", vr, nvr, value, REAL_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        instance->tire.values.real[vr[i]] = value[i];
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[])
+{
+    Instance *instance = enter(c, "fmi2SetInteger", PHASES_SET);
+    size_t i;
+    if (!instance || check_set_call(instance, "fmi2SetInteger", vr, nvr, value, INTEGER_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        instance->tire.values.integer[vr[i]] = value[i];
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[])
+{
+    Instance *instance = enter(c, "fmi2SetBoolean", PHASES_SET);
+    size_t i;
+    if (!instance || check_set_call(instance, "fmi2SetBoolean", vr, nvr, value, BOOLEAN_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        instance->tire.values.integer[vr[i]] = value[i] != fmi2False;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[])
+{
+    Instance *instance = enter(c, "fmi2SetString", PHASES_SET);
+    size_t i;
+    if (!instance || check_set_call(instance, "fmi2SetString", vr, nvr, value, STRING_KINDS))
+        return fmi2Error;
+    for (i = 0; i < nvr; i++)
+        if (!value[i])
+            return null_argument(instance, "fmi2SetString", "value[i]");
+    for (i = 0; i < nvr; i++) {
+        if (tire_set_string(&instance->tire, vr[i], value[i])) {
+            log_message(instance, fmi2Error, "fmi2SetString: out of memory");
+            return fmi2Error;
+        }
+    }
+    return fmi2OK;
+}
+
+/* ---- FMU states ---- */
+
+static SavedState *state_of(fmi2FMUstate FMUstate)
+{
+    SavedState *state = FMUstate;
+    return state && state->tag == STATE_TAG ? state : NULL;
+}
+
+static fmi2Status not_a_state(const Instance *instance, const char *function)
+{
+    log_message(instance, fmi2Error, "%s: the FMUstate argument is not a state of this FMU", function);
+    return fmi2Error;
+}
+
+/* Stores ``values`` in *FMUstate: in the state given there when ``reuse`` is
+ * set and one is given (fmi2GetFMUstate may reuse it), else in a new one.
+ * Takes ownership of ``values``. */
+static fmi2Status store_state(const Instance *instance, const char *function, fmi2FMUstate *FMUstate, int reuse,
+                              Phase phase, double time, TireValues *values)
+{
+    int reusing = reuse && *FMUstate;
+    SavedState *state = reusing ? state_of(*FMUstate) : calloc(1, sizeof *state);
+    if (!state) {
+        tire_values_free(values);
+        if (reusing)
+            return not_a_state(instance, function);
+        log_message(instance, fmi2Error, "%s: out of memory", function);
+        return fmi2Error;
+    }
+    if (reusing)
+        tire_values_free(&state->values);
+    state->tag = STATE_TAG;
+    state->phase = phase;
+    state->time = time;
+    state->values = *values;
+    *FMUstate = state;
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
+{
+    Instance *instance = enter(c, "fmi2GetFMUstate", ANY_PHASE);
+    TireValues copy;
+    if (!instance)
+        return fmi2Error;
+    if (!FMUstate)
+        return null_argument(instance, "fmi2GetFMUstate", "FMUstate");
+    if (tire_values_copy(&copy, &instance->tire.values)) {
+        log_message(instance, fmi2Error, "fmi2GetFMUstate: out of memory");
+        return fmi2Error;
+    }
+    return store_state(instance, "fmi2GetFMUstate", FMUstate, 1, instance->phase, instance->time, &copy);
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
+{
+    Instance *instance = enter(c, "fmi2SetFMUstate", ANY_PHASE);
+    SavedState *state = state_of(FMUstate);
+    if (!instance)
+        return fmi2Error;
+    if (!FMUstate)
+        return null_argument(instance, "fmi2SetFMUstate", "FMUstate");
+    if (!state)
+        return not_a_state(instance, "fmi2SetFMUstate");
+    if (tire_restore(&instance->tire, &state->values) != TIRE_OK)
+        return fmi2Error;
+    instance->phase = state->phase;
+    instance->time = state->time;
+    return fmi2OK;
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
+{
+    Instance *instance = enter(c, "fmi2FreeFMUstate", ANY_PHASE);
+    SavedState *state;
+    if (!instance)
+        return fmi2Error;
+    if (!FMUstate)
+        return null_argument(instance, "fmi2FreeFMUstate", "FMUstate");
+    if (!*FMUstate)
+        return fmi2OK;
+    if (!(state = state_of(*FMUstate)))
+        return not_a_state(instance, "fmi2FreeFMUstate");
+    tire_values_free(&state->values);
+    state->tag = 0;
+    free(state);
+    *FMUstate = NULL;
+    return fmi2OK;
+}
+
+/* Serialised layout: a format tag, its version, the total size, the GUID
+ * (a state fits only this interface), phase and time, then the values. */
+static const char STATE_FORMAT[8] = {'C', 'S', 'T', 'S', 'T', 'A', 'T', 'E'};
+#define STATE_FORMAT_VERSION 1u
+#define GUID_LENGTH (sizeof FMU_GUID - 1)
+#define HEADER_SIZE (sizeof STATE_FORMAT + sizeof(uint32_t) + sizeof(uint64_t) + GUID_LENGTH + sizeof(int32_t) \
+                     + sizeof(double))
+
+static size_t serialized_size(const SavedState *state)
+{
+    return HEADER_SIZE + tire_values_serialized_size(&state->values);
+}
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)
+{
+    Instance *instance = enter(c, "fmi2SerializedFMUstateSize", ANY_PHASE);
+    SavedState *state = state_of(FMUstate);
+    if (!instance)
+        return fmi2Error;
+    if (!size)
+        return null_argument(instance, "fmi2SerializedFMUstateSize", "size");
+    if (!state)
+        return not_a_state(instance, "fmi2SerializedFMUstateSize");
+    *size = serialized_size(state);
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size)
+{
+    Instance *instance = enter(c, "fmi2SerializeFMUstate", ANY_PHASE);
+    SavedState *state = state_of(FMUstate);
+    unsigned char *at = (unsigned char *)serializedState;
+    uint32_t version = STATE_FORMAT_VERSION;
+    uint64_t total;
+    int32_t phase;
+    if (!instance)
+        return fmi2Error;
+    if (!serializedState)
+        return null_argument(instance, "fmi2SerializeFMUstate", "serializedState");
+    if (!state)
+        return not_a_state(instance, "fmi2SerializeFMUstate");
+    total = serialized_size(state);
+    if (size < total) {
+        log_message(instance, fmi2Error, "fmi2SerializeFMUstate: %zu bytes given, the state needs %zu", size,
+                    (size_t)total);
+        return fmi2Error;
+    }
+    phase = (int32_t)state->phase;
+    memcpy(at, STATE_FORMAT, sizeof STATE_FORMAT), at += sizeof STATE_FORMAT;
+    memcpy(at, &version, sizeof version), at += sizeof version;
+    memcpy(at, &total, sizeof total), at += sizeof total;
+    memcpy(at, FMU_GUID, GUID_LENGTH), at += GUID_LENGTH;
+    memcpy(at, &phase, sizeof phase), at += sizeof phase;
+    memcpy(at, &state->time, sizeof state->time), at += sizeof state->time;
+    tire_values_serialize(&state->values, at);
+    return fmi2OK;
+}
+
+/* A phase a state can be in, consistent with whether initialisation has ended. */
+static int consistent_phase(int32_t phase, int initialized)
+{
+    switch (phase) {
+    case PHASE_INSTANTIATED:
+    case PHASE_INITIALIZATION:
+        return !initialized;
+    case PHASE_STEP:
+        return initialized;
+    case PHASE_TERMINATED: /* from step mode, or from a failed initialisation */
+    case PHASE_ERROR:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+static int header_problem(const unsigned char *bytes, size_t size, char *message, size_t message_size)
+{
+    uint32_t version;
+    uint64_t total;
+    if (size < HEADER_SIZE || memcmp(bytes, STATE_FORMAT, sizeof STATE_FORMAT) != 0) {
+        snprintf(message, message_size, "not a serialized state of this FMU");
+        return 1;
+    }
+    memcpy(&version, bytes + sizeof STATE_FORMAT, sizeof version);
+    memcpy(&total, bytes + sizeof STATE_FORMAT + sizeof version, sizeof total);
+    if (version != STATE_FORMAT_VERSION) {
+        snprintf(message, message_size, "state format version %u, this FMU reads version %u", (unsigned)version,
+                 STATE_FORMAT_VERSION);
+        return 1;
+    }
+    if (total != size) {
+        snprintf(message, message_size, "the state holds %zu bytes, %zu were given", (size_t)total, size);
+        return 1;
+    }
+    if (memcmp(bytes + sizeof STATE_FORMAT + sizeof version + sizeof total, FMU_GUID, GUID_LENGTH) != 0) {
+        snprintf(message, message_size, "the state belongs to an FMU with another GUID");
+        return 1;
+    }
+    return 0;
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
+                                   fmi2FMUstate *FMUstate)
+{
+    Instance *instance = enter(c, "fmi2DeSerializeFMUstate", ANY_PHASE);
+    const unsigned char *bytes = (const unsigned char *)serializedState;
+    char message[MESSAGE_SIZE];
+    TireValues values;
+    int32_t phase;
+    double time;
+    if (!instance)
+        return fmi2Error;
+    if (!serializedState)
+        return null_argument(instance, "fmi2DeSerializeFMUstate", "serializedState");
+    if (!FMUstate)
+        return null_argument(instance, "fmi2DeSerializeFMUstate", "FMUstate");
+    if (header_problem(bytes, size, message, sizeof message)
+        || tire_values_deserialize(&values, bytes + HEADER_SIZE, size - HEADER_SIZE, message, sizeof message)) {
+        log_message(instance, fmi2Error, "fmi2DeSerializeFMUstate: %s", message);
+        return fmi2Error;
+    }
+    memcpy(&phase, bytes + HEADER_SIZE - sizeof time - sizeof phase, sizeof phase);
+    memcpy(&time, bytes + HEADER_SIZE - sizeof time, sizeof time);
+    if (!consistent_phase(phase, values.initialized)) {
+        tire_values_free(&values);
+        log_message(instance, fmi2Error, "fmi2DeSerializeFMUstate: the state's phase %d is invalid", (int)phase);
+        return fmi2Error;
+    }
+    return store_state(instance, "fmi2DeSerializeFMUstate", FMUstate, 0, (Phase)phase, time, &values);
+}
+
+/* ---- Stepping ---- */
+
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
+                      fmi2Boolean noSetFMUStatePriorToCurrentPoint)
+{
+    Instance *instance = enter(c, "fmi2DoStep", PHASE_STEP);
+    (void)noSetFMUStatePriorToCurrentPoint;
+    if (!instance)
+        return fmi2Error;
+    if (tire_step(&instance->tire, communicationStepSize) != TIRE_OK)
+        return fmi2Discard;
+    instance->time = currentCommunicationPoint + communicationStepSize;
+    return fmi2OK;
+}
+
+fmi2Status fmi2CancelStep(fmi2Component c)
+{
+    Instance *instance = enter(c, "fmi2CancelStep", ANY_PHASE);
+    if (!instance)
+        return fmi2Error;
+    log_message(instance, fmi2Error, "fmi2CancelStep: doStep completes before it returns, so there is no step to cancel");
+    return fmi2Error;
+}
+
+/* The status queries: only the last successful time and "terminated" have an answer. */
+static fmi2Status no_status(const Instance *instance, const char *function, fmi2StatusKind kind)
+{
+    log_message(instance, fmi2Discard, "%s: no status of kind %d (doStep never returns fmi2Pending)", function,
+                (int)kind);
+    return fmi2Discard;
+}
+
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
+{
+    Instance *instance = enter(c, "fmi2GetStatus", PHASES_STATUS);
+    if (!instance)
+        return fmi2Error;
+    if (!value)
+        return null_argument(instance, "fmi2GetStatus", "value");
+    return no_status(instance, "fmi2GetStatus", s);
+}
+
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
+{
+    Instance *instance = enter(c, "fmi2GetRealStatus", PHASES_STATUS);
+    if (!instance)
+        return fmi2Error;
+    if (!value)
+        return null_argument(instance, "fmi2GetRealStatus", "value");
+    if (s != fmi2LastSuccessfulTime)
+        return no_status(instance, "fmi2GetRealStatus", s);
+    *value = instance->time;
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
+{
+    Instance *instance = enter(c, "fmi2GetIntegerStatus", PHASES_STATUS);
+    if (!instance)
+        return fmi2Error;
+    if (!value)
+        return null_argument(instance, "fmi2GetIntegerStatus", "value");
+    return no_status(instance, "fmi2GetIntegerStatus", s);
+}
+
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
+{
+    Instance *instance = enter(c, "fmi2GetBooleanStatus", PHASES_STATUS);
+    if (!instance)
+        return fmi2Error;
+    if (!value)
+        return null_argument(instance, "fmi2GetBooleanStatus", "value");
+    if (s != fmi2Terminated)
+        return no_status(instance, "fmi2GetBooleanStatus", s);
+    *value = fmi2False; /* the tire never asks the master to stop */
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
+{
+    Instance *instance = enter(c, "fmi2GetStringStatus", PHASES_STATUS);
+    if (!instance)
+        return fmi2Error;
+    if (!value)
+        return null_argument(instance, "fmi2GetStringStatus", "value");
+    return no_status(instance, "fmi2GetStringStatus", s);
+}
+
+/* ---- Capabilities the modelDescription does not declare ---- */
+
+static fmi2Status unsupported(fmi2Component c, const char *function, const char *capability)
+{
+    Instance *instance = enter(c, function, ANY_PHASE);
+    if (instance)
+        log_message(instance, fmi2Error, "%s is not supported (%s)", function, capability);
+    return fmi2Error;
+}
+
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
+                                        const fmi2ValueReference vKnown_ref[], size_t nKnown, const fmi2Real dvKnown[],
+                                        fmi2Real dvUnknown[])
+{
+    (void)vUnknown_ref, (void)nUnknown, (void)vKnown_ref, (void)nKnown, (void)dvKnown, (void)dvUnknown;
+    return unsupported(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false");
+}
+
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                       const fmi2Integer order[], const fmi2Real value[])
+{
+    (void)vr, (void)nvr, (void)order, (void)value;
+    return unsupported(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs is false");
+}
+
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                        const fmi2Integer order[], fmi2Real value[])
+{
+    (void)vr, (void)nvr, (void)order, (void)value;
+    return unsupported(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0");
+}

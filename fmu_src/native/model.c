@@ -1,0 +1,541 @@
+/* The combined-slip model, ported from combined_slip (combined.py, slips.py,
+ * partition.py, pure_slip/magic_formula.py). The Python docstrings explain
+ * the formulas; the comments here name the Python function each C function
+ * mirrors. Expressions keep the Python association order (a * b * c / d is
+ * ((a*b)*c)/d in both languages), so that results agree to rounding. */
+#include "model.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static const double PI = 3.14159265358979323846;
+static const double DEFAULT_REFERENCE_SPEED = 10.0; /* m/s, Section 5.3 */
+
+/* np.maximum / np.minimum for the finite values met here. */
+static double larger(double a, double b) { return a > b ? a : b; }
+static double smaller(double a, double b) { return a < b ? a : b; }
+static double clip_unit(double x) { return smaller(larger(x, -1.0), 1.0); }
+static double sign_of(double x) { return (double)((x > 0.0) - (x < 0.0)); }
+
+/* ---- Magic Formula channels, magic_formula.py ---- */
+
+static double magic_formula(const MagicFormula *mf, double x, double Fz)
+{
+    double bx = mf->B * x;
+    double phase = mf->C * atan(bx - mf->E * (bx - atan(bx)));
+    return (mf->D * Fz) * sin(phase);
+}
+
+static double magic_formula_slope(const MagicFormula *mf, double Fz) { return (mf->B * mf->C * mf->D) * Fz; }
+
+static double magic_formula_peak(const MagicFormula *mf, double Fz)
+{
+    double shape = mf->C >= 1.0 ? 1.0 : sin(0.5 * PI * mf->C);
+    return (mf->D * shape) * Fz;
+}
+
+static double mf_fx0(const void *data, double lam, double Fz)
+{
+    return -magic_formula(&((const MagicFormulaTire *)data)->x, lam, Fz);
+}
+
+static double mf_fy0(const void *data, double alpha, double Fz)
+{
+    return -magic_formula(&((const MagicFormulaTire *)data)->y, alpha, Fz);
+}
+
+static double mf_mz0(const void *data, double alpha, double Fz)
+{
+    return magic_formula(&((const MagicFormulaTire *)data)->z, alpha, Fz);
+}
+
+static void mf_stiffness(const void *data, double Fz, double *c_lambda, double *c_alpha, double *c_z)
+{
+    const MagicFormulaTire *tire = data;
+    *c_lambda = magic_formula_slope(&tire->x, Fz);
+    *c_alpha = magic_formula_slope(&tire->y, Fz);
+    *c_z = magic_formula_slope(&tire->z, Fz);
+}
+
+static void mf_peaks(const void *data, double Fz, double *fx_peak, double *fy_peak)
+{
+    const MagicFormulaTire *tire = data;
+    *fx_peak = magic_formula_peak(&tire->x, Fz);
+    *fy_peak = magic_formula_peak(&tire->y, Fz);
+}
+
+PureSlip magic_formula_pure_slip(const MagicFormulaTire *tire)
+{
+    PureSlip source = {tire, mf_fx0, mf_fy0, mf_mz0, mf_stiffness, mf_peaks, NULL, 0.0};
+    return source;
+}
+
+/* ---- Slips, slips.py ---- */
+
+typedef struct {
+    double lam, cos_alpha, sin_alpha;
+    double slip_x;      /* λ cos α */
+    double numerator;   /* N of ψ = N/D */
+    double denominator; /* D = (1 − λ) cos α */
+    double psi;         /* saturated at 1 */
+    double sigma_x, sigma_y; /* 0 where fully sliding */
+    double slip_speed;
+    double cos_beta, sin_beta;
+} Kinematics;
+
+typedef struct {
+    double alpha0, sin_alpha0, cos_alpha0;
+} LateralPureSlip;
+
+/* trig: (cos α, sin α) from tan(α/2). */
+static void trig(double alpha, double *cos_alpha, double *sin_alpha)
+{
+    double t = tan(0.5 * alpha);
+    double t2 = t * t;
+    double inverse = 1.0 / (1.0 + t2);
+    *cos_alpha = (1.0 - t2) * inverse;
+    *sin_alpha = 2.0 * t * inverse;
+}
+
+/* unit_vector: (x, y)/|(x, y)| and the norm; (0, 0) for the zero vector. */
+static double unit_vector(double x, double y, double *ux, double *uy)
+{
+    double norm = sqrt(x * x + y * y);
+    double inverse = 1.0 / (norm + (double)(norm == 0.0));
+    *ux = x * inverse;
+    *uy = y * inverse;
+    return norm;
+}
+
+static double saturated_ratio(double numerator, double denominator)
+{
+    return numerator / larger(numerator, denominator);
+}
+
+static void kinematics(double lam, double alpha, double limit_x, double limit_y, Kinematics *kin)
+{
+    double nx, ny, reach, adhering;
+    kin->lam = lam;
+    trig(alpha, &kin->cos_alpha, &kin->sin_alpha);
+    kin->slip_x = lam * kin->cos_alpha;
+    nx = kin->slip_x / limit_x;
+    ny = kin->sin_alpha / limit_y;
+    kin->numerator = sqrt(nx * nx + ny * ny);
+    kin->denominator = (1.0 - lam) * kin->cos_alpha;
+    reach = larger(kin->numerator, kin->denominator);
+    adhering = (double)(kin->numerator < kin->denominator) / reach;
+    kin->psi = kin->numerator / reach; /* exactly 1 at full sliding */
+    kin->sigma_x = kin->slip_x * adhering;
+    kin->sigma_y = kin->sin_alpha * adhering;
+    kin->slip_speed = unit_vector(kin->slip_x, kin->sin_alpha, &kin->cos_beta, &kin->sin_beta);
+}
+
+static double pure_normalised_slip_x(double lam0, double limit_x)
+{
+    return saturated_ratio(fabs(lam0), limit_x * (1.0 - lam0));
+}
+
+static double pure_normalised_slip_y(double sin_alpha0, double cos_alpha0, double limit_y)
+{
+    return saturated_ratio(fabs(sin_alpha0), limit_y * cos_alpha0);
+}
+
+/* _lateral_pure_slip: tan α0 = opposite/adjacent, and α0 = 0 for 0/0. */
+static LateralPureSlip lateral_pure_slip(double opposite, double adjacent)
+{
+    double norm = sqrt(opposite * opposite + adjacent * adjacent);
+    double degenerate = (double)(norm == 0.0);
+    double inverse = 1.0 / (norm + degenerate);
+    LateralPureSlip slip = {atan2(opposite, adjacent), opposite * inverse, (adjacent + degenerate) * inverse};
+    return slip;
+}
+
+static LateralPureSlip lateral_pure_slip_from_sine(double sin_alpha0)
+{
+    double cos_alpha0 = sqrt(1.0 - sin_alpha0 * sin_alpha0);
+    LateralPureSlip slip = {atan2(sin_alpha0, cos_alpha0), sin_alpha0, cos_alpha0};
+    return slip;
+}
+
+/* region_invariant_slip_x; the Python form braking·[λ > 0] − driving·[λ < 0]
+ * picks one of the two, which is what the branches do. */
+static double region_invariant_slip_x(const Kinematics *kin, double limit_x)
+{
+    double reach = limit_x * kin->numerator;
+    if (kin->lam > 0.0)
+        return reach / (kin->denominator + reach);
+    if (kin->lam < 0.0)
+        return -(reach / larger(kin->denominator - reach, reach));
+    return 0.0;
+}
+
+static double velocity_reach(const Kinematics *kin, double speed_ratio)
+{
+    return smaller(speed_ratio * kin->slip_speed, 1.0);
+}
+
+/* _longitudinal_slip: λ0 of an equivalent-slip variant. */
+static double longitudinal_slip(EquivalentSlip variant, const Kinematics *kin, double speed_ratio, double limit_x)
+{
+    switch (variant) {
+    case SLIP_DEFORMATION:
+        return kin->lam;
+    case SLIP_REGION:
+        return region_invariant_slip_x(kin, limit_x);
+    case SLIP_VELOCITY:
+        return sign_of(kin->lam) * velocity_reach(kin, speed_ratio);
+    default:
+        return clip_unit(speed_ratio * kin->slip_x);
+    }
+}
+
+/* _lateral_slip: α0 of an equivalent-slip variant. */
+static LateralPureSlip lateral_slip(EquivalentSlip variant, const Kinematics *kin, double speed_ratio, double limit_y)
+{
+    switch (variant) {
+    case SLIP_DEFORMATION:
+        return lateral_pure_slip(kin->sin_alpha, kin->denominator);
+    case SLIP_REGION:
+        return lateral_pure_slip(copysign(limit_y * kin->numerator, kin->sin_alpha), kin->denominator);
+    case SLIP_VELOCITY:
+        return lateral_pure_slip_from_sine(copysign(velocity_reach(kin, speed_ratio), kin->sin_alpha));
+    default:
+        return lateral_pure_slip_from_sine(clip_unit(speed_ratio * kin->sin_alpha));
+    }
+}
+
+double relaxed_slip(double previous, double target, double speed, double step, double relaxation_length)
+{
+    double decay;
+    if (relaxation_length <= 0.0)
+        return target;
+    decay = exp(-speed * step / relaxation_length);
+    return target + (previous - target) * decay;
+}
+
+/* ---- Partition, partition.py ---- */
+
+static double adhesion_denominator(double psi, double rho)
+{
+    return 3.0 * rho + psi * ((3.0 - 6.0 * rho) + (3.0 * rho - 2.0) * psi);
+}
+
+static double adhesion_fraction(double psi, double rho)
+{
+    double one_minus_psi = 1.0 - psi;
+    return 3.0 * rho * (one_minus_psi * one_minus_psi) / adhesion_denominator(psi, rho);
+}
+
+static double sliding_load_fraction(double psi) { return psi * psi * (3.0 - 2.0 * psi); }
+
+static double adhesive_trail(double psi, double half_length) { return half_length * (4.0 * psi - 1.0) / 3.0; }
+
+/* psi**3 is a numpy power, so pow here too. */
+static double sliding_torque_polynomial(double psi)
+{
+    return pow(psi, 3.0) * (10.0 - 15.0 * psi + 6.0 * psi * psi);
+}
+
+static void sliding_direction(const Kinematics *kin, double mu_x, double mu_y, FrictionModel friction,
+                              double *cos_f, double *sin_f)
+{
+    switch (friction) {
+    case FRICTION_PROJECTION:
+        *cos_f = kin->cos_beta;
+        *sin_f = kin->sin_beta;
+        return;
+    case FRICTION_COLLINEAR:
+        unit_vector(mu_y * kin->cos_beta, mu_x * kin->sin_beta, cos_f, sin_f);
+        return;
+    default:
+        unit_vector(mu_x * kin->cos_beta, mu_y * kin->sin_beta, cos_f, sin_f);
+        return;
+    }
+}
+
+/* ---- The combined model, combined.py ---- */
+
+/* CombinedSlip's v0: the explicit value, else the source's reference speed, else 10 m/s. */
+static double reference_speed(const CombinedSlip *model)
+{
+    if (model->v0 > 0.0)
+        return model->v0;
+    return model->pure_slip.reference_speed > 0.0 ? model->pure_slip.reference_speed : DEFAULT_REFERENCE_SPEED;
+}
+
+/* secant_slope: F0(x)/x, and its limit −C at x = 0. */
+static double secant_slope(double force, double slip, double stiffness)
+{
+    double at_zero = (double)(slip == 0.0);
+    return force / (slip + at_zero) - stiffness * at_zero;
+}
+
+/* What one evaluation needs of the pure-slip source at the load. */
+typedef struct {
+    const CombinedSlip *model;
+    double load;
+    double c_lambda, c_alpha, c_z;
+    double limit_x, limit_y;
+    int has_offsets;
+    double offset_x, offset_y, offset_z;
+} Curves;
+
+/* F0x less its zero-slip value, the `centred` of _longitudinal_curves. */
+static double centred_fx0(const Curves *curves, double lam0)
+{
+    const PureSlip *pure = &curves->model->pure_slip;
+    double force = pure->fx0(pure->data, lam0, curves->load);
+    return curves->has_offsets ? force - curves->offset_x : force;
+}
+
+/* The adhesion curve of _longitudinal_curves: −F0x(−λ/(1 − 2λ)) for λ < 0, (108). */
+static double adhesion_fx0(const Curves *curves, double lam0)
+{
+    if (!curves->model->driving_correction)
+        return centred_fx0(curves, lam0);
+    return sign_of(lam0) * centred_fx0(curves, fabs(lam0) / (1.0 - 2.0 * smaller(lam0, 0.0)));
+}
+
+/* The sliding curve of _longitudinal_curves: −F0x(−λ) for λ < 0, (109). */
+static double sliding_fx0(const Curves *curves, double lam0)
+{
+    if (!curves->model->driving_correction)
+        return centred_fx0(curves, lam0);
+    return sign_of(lam0) * centred_fx0(curves, fabs(lam0));
+}
+
+/* `lateral_curve` of _evaluate_block: each variant's α0 and F0y(α0) less
+ * F0y(0), computed once per evaluation. */
+typedef struct {
+    int ready;
+    LateralPureSlip slip;
+    double force;
+} LateralCurve;
+
+static const LateralCurve *lateral_curve(const Curves *curves, LateralCurve cache[], EquivalentSlip variant,
+                                         const Kinematics *kin, double speed_ratio)
+{
+    LateralCurve *curve = &cache[variant];
+    if (!curve->ready) {
+        const PureSlip *pure = &curves->model->pure_slip;
+        curve->slip = lateral_slip(variant, kin, speed_ratio, curves->limit_y);
+        curve->force = pure->fy0(pure->data, curve->slip.alpha0, curves->load);
+        if (curves->has_offsets)
+            curve->force = curve->force - curves->offset_y;
+        curve->ready = 1;
+    }
+    return curve;
+}
+
+static void format_number(char *text, size_t size, double value) { snprintf(text, size, "%.17g", value); }
+
+static int require_positive(double value, const char *what, char *message, size_t size)
+{
+    char number[32];
+    if (isfinite(value) && value > 0.0)
+        return 0;
+    format_number(number, sizeof number, value);
+    snprintf(message, size, "%s must be finite and > 0, got %s", what, number);
+    return 1;
+}
+
+/* derived_limit_slips and limit_slips_of: explicit values where given, else (94a) and (105)/(94b). */
+static void limit_slips(Curves *curves)
+{
+    const CombinedSlip *model = curves->model;
+    double peak_x, peak_y;
+    curves->limit_x = model->limit_slip_x;
+    curves->limit_y = model->limit_slip_y;
+    if (curves->limit_x > 0.0 && curves->limit_y > 0.0)
+        return;
+    model->pure_slip.peaks(model->pure_slip.data, curves->load, &peak_x, &peak_y);
+    if (!(curves->limit_x > 0.0))
+        curves->limit_x = 3.0 * peak_x / curves->c_lambda;
+    if (!(curves->limit_y > 0.0)) {
+        if (model->carcass_compensation)
+            curves->limit_y = peak_y * (2.0 / curves->c_lambda + 1.0 / curves->c_alpha);
+        else
+            curves->limit_y = 3.0 * peak_y / curves->c_alpha;
+    }
+}
+
+/* The stiffness, limit slips and offsets at the load, checked as _evaluate_block checks them. */
+static int prepare_curves(const CombinedSlip *model, double load, Curves *curves, char *message, size_t size)
+{
+    const PureSlip *pure = &model->pure_slip;
+    curves->model = model;
+    curves->load = load;
+    pure->stiffness(pure->data, load, &curves->c_lambda, &curves->c_alpha, &curves->c_z);
+    if (require_positive(curves->c_lambda, "pure-slip stiffness C_lambda", message, size)
+        || require_positive(curves->c_alpha, "pure-slip stiffness C_alpha", message, size))
+        return 1;
+    limit_slips(curves);
+    if (require_positive(curves->limit_x, "limit slip sigma_x0", message, size)
+        || require_positive(curves->limit_y, "limit slip sigma_y0", message, size))
+        return 1;
+    curves->has_offsets = pure->offsets != NULL;
+    if (curves->has_offsets)
+        pure->offsets(pure->data, load, &curves->offset_x, &curves->offset_y, &curves->offset_z);
+    return 0;
+}
+
+static int result_is_finite(const CombinedSlipResult *r)
+{
+    return isfinite(r->Fx) && isfinite(r->Fy) && isfinite(r->Mz) && isfinite(r->Fx_adhesion)
+        && isfinite(r->Fx_sliding) && isfinite(r->Fy_adhesion) && isfinite(r->Fy_sliding)
+        && isfinite(r->Mz_lateral) && isfinite(r->Mz_deformation) && isfinite(r->psi);
+}
+
+int combined_slip_evaluate(const CombinedSlip *model, double lam, double alpha, double v, double Fz,
+                           CombinedSlipResult *result, char *message, size_t size)
+{
+    static const CombinedSlipResult airborne = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    Curves curves;
+    Kinematics kin;
+    LateralCurve lateral[SLIP_VARIANT_COUNT] = {{0, {0.0, 0.0, 0.0}, 0.0}};
+    const LateralCurve *curve;
+    const PureSlip *pure = &model->pure_slip;
+    double speed_ratio, lam0, scale_x, scale_y, one_minus_psi, adhering, psi;
+    double Fax, Fay, reach_x, reach_y, mu_x, mu_y, cos_f, sin_f, sliding_load, Fsx, Fsy;
+    double half_length, mz_region, abs_sin_f, adhesive_share, Mz_lateral, compliance, Mz_deformation;
+
+    if (!(Fz > 0.0)) { /* wheel off the ground */
+        *result = airborne;
+        return 0;
+    }
+    if (prepare_curves(model, Fz, &curves, message, size))
+        return 1;
+    kinematics(lam, alpha, curves.limit_x, curves.limit_y, &kin);
+    psi = kin.psi;
+    speed_ratio = v / reference_speed(model);
+
+    /* Adhesion, Properties 5 and 8: Fa = A·(1 − ψ)². */
+    lam0 = longitudinal_slip(model->adhesion, &kin, speed_ratio, curves.limit_x);
+    scale_x = (3.0 * model->rho_x) * kin.sigma_x * (1.0 - lam0)
+        * secant_slope(adhesion_fx0(&curves, lam0), lam0, curves.c_lambda)
+        / adhesion_denominator(pure_normalised_slip_x(lam0, curves.limit_x), model->rho_x);
+    curve = lateral_curve(&curves, lateral, model->adhesion, &kin, speed_ratio);
+    scale_y = (3.0 * model->rho_y) * kin.sigma_y * curve->slip.cos_alpha0
+        * secant_slope(curve->force, curve->slip.sin_alpha0, curves.c_alpha)
+        / adhesion_denominator(pure_normalised_slip_y(curve->slip.sin_alpha0, curve->slip.cos_alpha0, curves.limit_y),
+                               model->rho_y);
+    one_minus_psi = 1.0 - psi;
+    adhering = one_minus_psi * one_minus_psi;
+    Fax = scale_x * adhering;
+    Fay = scale_y * adhering;
+
+    /* Sliding, Properties 6, 9, 11 and 13: Fs = −μ̂·Fz·ψ²(3 − 2ψ)·(cos βf, sin βf). */
+    lam0 = longitudinal_slip(model->sliding, &kin, speed_ratio, curves.limit_x);
+    reach_x = larger(fabs(lam0), curves.limit_x * (1.0 - lam0));
+    mu_x = secant_slope(sliding_fx0(&curves, lam0), lam0, curves.c_lambda) * reach_x
+        / -adhesion_denominator(fabs(lam0) / reach_x, model->rho_x);
+    curve = lateral_curve(&curves, lateral, model->sliding, &kin, speed_ratio);
+    reach_y = larger(fabs(curve->slip.sin_alpha0), curves.limit_y * curve->slip.cos_alpha0);
+    mu_y = secant_slope(curve->force, curve->slip.sin_alpha0, curves.c_alpha) * reach_y
+        / -adhesion_denominator(fabs(curve->slip.sin_alpha0) / reach_y, model->rho_y);
+    sliding_direction(&kin, mu_x, mu_y, model->friction, &cos_f, &sin_f);
+    sliding_load = sliding_load_fraction(psi);
+    Fsx = -mu_x * sliding_load * cos_f;
+    Fsy = -mu_y * sliding_load * sin_f;
+
+    /* Aligning moment M'z, Property 14 with errata 3, on region-invariant slips;
+     * an aligning stiffness <= 0 (a residual torque outweighing the trail)
+     * gives no contact length, (142). */
+    half_length = 3.0 * larger(curves.c_z, 0.0) / curves.c_alpha;
+    curve = lateral_curve(&curves, lateral, SLIP_REGION, &kin, speed_ratio);
+    mz_region = pure->mz0(pure->data, curve->slip.alpha0, Fz);
+    if (curves.has_offsets)
+        mz_region = mz_region - curves.offset_z;
+    abs_sin_f = fabs(sin_f);
+    adhesive_share = (3.0 * model->rho_y) * adhering / adhesion_denominator(psi, model->rho_y);
+    Mz_lateral = mz_region * abs_sin_f
+        + adhesive_trail(psi, half_length) * adhesive_share
+            * (kin.sigma_y * curve->slip.cos_alpha0 * secant_slope(curve->force, curve->slip.sin_alpha0, curves.c_alpha)
+               - curve->force * abs_sin_f);
+
+    /* Deformation torque M''z from the force parts, (61) and (62). */
+    compliance = half_length * (1.0 / curves.c_lambda - 1.0 / curves.c_alpha);
+    Mz_deformation = compliance
+        * ((4.0 / 3.0) * scale_x * scale_y * (adhering * one_minus_psi)
+           + 1.2 * mu_x * mu_y * cos_f * sin_f * sliding_torque_polynomial(psi));
+
+    /* Offsets back, weighted by the adhesive share of the other direction. */
+    if (curves.has_offsets) {
+        double lateral_weight = adhesion_fraction(pure_normalised_slip_x(lam, curves.limit_x), model->rho_x);
+        double longitudinal_weight =
+            adhesion_fraction(pure_normalised_slip_y(kin.sin_alpha, kin.cos_alpha, curves.limit_y), model->rho_y);
+        Fax = Fax + curves.offset_x * longitudinal_weight;
+        Fay = Fay + curves.offset_y * lateral_weight;
+        Mz_lateral = Mz_lateral + curves.offset_z * lateral_weight;
+    }
+
+    result->Fx = Fax + Fsx;
+    result->Fy = Fay + Fsy;
+    result->Mz = Mz_lateral + Mz_deformation;
+    result->Fx_adhesion = Fax;
+    result->Fx_sliding = Fsx;
+    result->Fy_adhesion = Fay;
+    result->Fy_sliding = Fsy;
+    result->Mz_lateral = Mz_lateral;
+    result->Mz_deformation = Mz_deformation;
+    result->psi = psi;
+    if (!result_is_finite(result)) {
+        snprintf(message, size, "the model gave a non-finite result at lambda = %.17g, alpha = %.17g, v = %.17g, "
+                 "Fz = %.17g", lam, alpha, v, Fz);
+        return 1;
+    }
+    return 0;
+}
+
+/* ---- Options, CombinedSlip.__init__ ---- */
+
+const char *equivalent_slip_name(EquivalentSlip slip)
+{
+    static const char *const names[SLIP_VARIANT_COUNT] = {"deformation", "region", "velocity", "velocity_component"};
+    return (unsigned)slip < SLIP_VARIANT_COUNT ? names[slip] : "unknown";
+}
+
+const char *friction_model_name(FrictionModel friction)
+{
+    static const char *const names[] = {"collinear", "projection", "mdr"};
+    return (unsigned)friction <= FRICTION_MDR ? names[friction] : "unknown";
+}
+
+static int projection_only(EquivalentSlip sliding)
+{
+    return sliding == SLIP_DEFORMATION || sliding == SLIP_VELOCITY_COMPONENT;
+}
+
+/* Limit slips and v0, where 0 stands for "derive it". */
+static int check_positive_or_zero(double value, const char *name, char *message, size_t size)
+{
+    if (isfinite(value) && value >= 0.0)
+        return 0;
+    snprintf(message, size, "%s must be finite and > 0 (or 0 to derive it), got %.17g", name, value);
+    return 1;
+}
+
+int combined_slip_check(const CombinedSlip *model, char *message, size_t size)
+{
+    if (model->adhesion != SLIP_DEFORMATION && model->adhesion != SLIP_REGION) {
+        snprintf(message, size, "adhesion must be deformation or region, got %s", equivalent_slip_name(model->adhesion));
+        return 1;
+    }
+    if ((unsigned)model->sliding >= SLIP_VARIANT_COUNT || (unsigned)model->friction > FRICTION_MDR) {
+        snprintf(message, size, "unknown sliding or friction model");
+        return 1;
+    }
+    if (projection_only(model->sliding) && model->friction != FRICTION_PROJECTION) {
+        snprintf(message, size,
+                 "sliding='%s' is defined by the report for slip-projection friction only (Remarks 5 and 9); "
+                 "use friction='projection', not '%s'",
+                 equivalent_slip_name(model->sliding), friction_model_name(model->friction));
+        return 1;
+    }
+    return require_positive(model->rho_x, "rho_x", message, size)
+        || require_positive(model->rho_y, "rho_y", message, size)
+        || check_positive_or_zero(model->v0, "v0", message, size)
+        || require_positive(reference_speed(model), "v0", message, size)
+        || check_positive_or_zero(model->limit_slip_x, "limit_slip_x", message, size)
+        || check_positive_or_zero(model->limit_slip_y, "limit_slip_y", message, size);
+}

@@ -1,0 +1,712 @@
+/* The co-simulation unit of tire.h, following combined_slip/cosim.py
+ * function by function; the messages have the Python wording, with values
+ * formatted as Python's repr. */
+#include "tire.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MESSAGE_SIZE 2048
+#define TIR_ERROR_SIZE 1024
+
+static char *copy_string(const char *text)
+{
+    size_t length = strlen(text);
+    char *copy = malloc(length + 1);
+    if (copy)
+        memcpy(copy, text, length + 1);
+    return copy;
+}
+
+void tire_format_real(double value, char *text, size_t size)
+{
+    char scientific[40];
+    int digits, exponent, decimals;
+    if (isnan(value)) {
+        snprintf(text, size, "nan");
+        return;
+    }
+    if (isinf(value)) {
+        snprintf(text, size, value > 0.0 ? "inf" : "-inf");
+        return;
+    }
+    for (digits = 1; digits < 17; digits++) { /* the fewest significant digits that read back exactly */
+        snprintf(scientific, sizeof scientific, "%.*e", digits - 1, value);
+        if (strtod(scientific, NULL) == value)
+            break;
+    }
+    snprintf(scientific, sizeof scientific, "%.*e", digits - 1, value);
+    exponent = atoi(strchr(scientific, 'e') + 1);
+    if (exponent < -4 || exponent >= 16) { /* where repr switches to exponent notation */
+        snprintf(text, size, "%s", scientific);
+        return;
+    }
+    decimals = digits - 1 - exponent;
+    snprintf(text, size, "%.*f%s", decimals > 0 ? decimals : 0, value, decimals > 0 ? "" : ".0");
+}
+
+/* ---- Messages ---- */
+
+static void tire_log(Tire *tire, TireStatus status, const char *format, ...)
+{
+    char message[MESSAGE_SIZE];
+    va_list arguments;
+    if (!tire->log)
+        return;
+    va_start(arguments, format);
+    vsnprintf(message, sizeof message, format, arguments);
+    va_end(arguments);
+    tire->log(tire->log_context, status, message);
+}
+
+/* The problems of parameter_problems, joined by "; " as the Python joins them. */
+typedef struct {
+    char text[MESSAGE_SIZE];
+    size_t length;
+} Problems;
+
+static void add_problem(Problems *problems, const char *format, ...)
+{
+    va_list arguments;
+    size_t room;
+    int written;
+    if (problems->length > 0 && problems->length + 2 < sizeof problems->text) {
+        memcpy(problems->text + problems->length, "; ", 3);
+        problems->length += 2;
+    }
+    room = sizeof problems->text - problems->length;
+    va_start(arguments, format);
+    written = vsnprintf(problems->text + problems->length, room, format, arguments);
+    va_end(arguments);
+    if (written > 0)
+        problems->length += (size_t)written < room ? (size_t)written : room - 1;
+}
+
+static void check_real(Problems *problems, const TireValues *values, ValueReference vr, int valid,
+                       const char *requirement)
+{
+    char number[40];
+    if (valid)
+        return;
+    tire_format_real(values->real[vr], number, sizeof number);
+    add_problem(problems, "parameter %s = %s %s", VARIABLE_INFO[vr].name, number, requirement);
+}
+
+static void check_positive(Problems *problems, const TireValues *values, ValueReference vr)
+{
+    double x = values->real[vr];
+    check_real(problems, values, vr, isfinite(x) && x > 0.0, "must be finite and > 0");
+}
+
+static void check_curvature(Problems *problems, const TireValues *values, ValueReference vr)
+{
+    double x = values->real[vr];
+    check_real(problems, values, vr, isfinite(x) && x <= 1.0, "must be finite and <= 1");
+}
+
+static void check_non_negative(Problems *problems, const TireValues *values, ValueReference vr)
+{
+    double x = values->real[vr];
+    check_real(problems, values, vr, isfinite(x) && x >= 0.0, "must be finite and >= 0");
+}
+
+static void check_enumeration(Problems *problems, const TireValues *values, ValueReference vr)
+{
+    const EnumerationInfo *type = &ENUMERATION_INFO[VARIABLE_INFO[vr].enumeration];
+    char allowed[128] = "";
+    size_t i, length = 0;
+    for (i = 0; i < type->count; i++)
+        if (values->integer[vr] == type->values[i])
+            return;
+    for (i = 0; i < type->count && length < sizeof allowed; i++)
+        length += (size_t)snprintf(allowed + length, sizeof allowed - length, "%s%d", i ? ", " : "", type->values[i]);
+    add_problem(problems, "parameter %s = %d must be one of [%s]", VARIABLE_INFO[vr].name, values->integer[vr], allowed);
+}
+
+/* parameter_problems, in the same order. 0 if there are none. */
+static size_t parameter_problems(const TireValues *values, Problems *problems)
+{
+    static const ValueReference positive[] = {VR_rho_x, VR_rho_y, VR_Bx, VR_Cx, VR_Dx, VR_By,
+                                              VR_Cy,    VR_Dy,    VR_Bz, VR_Cz, VR_Dz};
+    static const ValueReference curvature[] = {VR_Ex, VR_Ey, VR_Ez};
+    static const ValueReference non_negative[] = {VR_v0, VR_limit_slip_x, VR_limit_slip_y, VR_sigma_x, VR_sigma_y};
+    static const ValueReference enumerations[] = {VR_adhesion, VR_sliding, VR_friction};
+    size_t i;
+    problems->length = 0;
+    problems->text[0] = '\0';
+    for (i = 0; i < sizeof positive / sizeof *positive; i++)
+        check_positive(problems, values, positive[i]);
+    for (i = 0; i < sizeof curvature / sizeof *curvature; i++)
+        check_curvature(problems, values, curvature[i]);
+    for (i = 0; i < sizeof non_negative / sizeof *non_negative; i++)
+        check_non_negative(problems, values, non_negative[i]);
+    for (i = 0; i < sizeof enumerations / sizeof *enumerations; i++)
+        check_enumeration(problems, values, enumerations[i]);
+    return problems->length;
+}
+
+/* ---- Values ---- */
+
+void tire_values_free(TireValues *values)
+{
+    size_t vr;
+    for (vr = 0; vr < VARIABLE_COUNT; vr++) {
+        free(values->string[vr]);
+        values->string[vr] = NULL;
+    }
+}
+
+/* Copies the strings of ``values`` into ``copy``, whose other fields are set. */
+static int copy_strings(TireValues *copy, const TireValues *values)
+{
+    size_t vr;
+    for (vr = 0; vr < VARIABLE_COUNT; vr++)
+        copy->string[vr] = NULL;
+    for (vr = 0; vr < VARIABLE_COUNT; vr++) {
+        if (values->string[vr] && !(copy->string[vr] = copy_string(values->string[vr]))) {
+            tire_values_free(copy);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int tire_values_copy(TireValues *copy, const TireValues *values)
+{
+    *copy = *values;
+    return copy_strings(copy, values);
+}
+
+static int start_values(TireValues *values)
+{
+    size_t vr;
+    memset(values, 0, sizeof *values); /* no lag state, nothing saturated */
+    for (vr = 0; vr < VARIABLE_COUNT; vr++) {
+        const VariableInfo *info = &VARIABLE_INFO[vr];
+        values->real[vr] = info->start_real;
+        values->integer[vr] = info->start_integer;
+        if (info->kind == KIND_STRING && !(values->string[vr] = copy_string(info->start_string))) {
+            tire_values_free(values);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int tire_set_string(Tire *tire, ValueReference vr, const char *value)
+{
+    char *copy = copy_string(value);
+    if (!copy)
+        return -1;
+    free(tire->values.string[vr]);
+    tire->values.string[vr] = copy;
+    return 0;
+}
+
+/* ---- The pure-slip source ---- */
+
+static double tir_source_fx0(const void *data, double lam, double Fz) { return tir_fx0(data, lam, Fz); }
+static double tir_source_fy0(const void *data, double alpha, double Fz) { return tir_fy0(data, alpha, Fz); }
+static double tir_source_mz0(const void *data, double alpha, double Fz) { return tir_mz0(data, alpha, Fz); }
+
+static void tir_source_stiffness(const void *data, double Fz, double *c_lambda, double *c_alpha, double *c_z)
+{
+    tir_stiffness(data, Fz, c_lambda, c_alpha, c_z);
+}
+
+static void tir_source_peaks(const void *data, double Fz, double *fx_peak, double *fy_peak)
+{
+    tir_peaks(data, Fz, fx_peak, fy_peak);
+}
+
+static void tir_source_offsets(const void *data, double Fz, double *fx, double *fy, double *mz)
+{
+    tir_offsets(data, Fz, fx, fy, mz);
+}
+
+/* A .tir file's curves with their offsets and LONGVL, as TirTire(path) gives them. */
+static PureSlip tir_pure_slip(const TirModel *tir)
+{
+    PureSlip source = {tir,
+                       tir_source_fx0,
+                       tir_source_fy0,
+                       tir_source_mz0,
+                       tir_source_stiffness,
+                       tir_source_peaks,
+                       tir_source_offsets,
+                       tir_reference_speed(tir)};
+    return source;
+}
+
+static void drop_tir(Tire *tire)
+{
+    free(tire->tir);
+    free(tire->tir_name);
+    tire->tir = NULL;
+    tire->tir_name = NULL;
+}
+
+static int hex_digit(char c)
+{
+    if (c >= '0' && c <= '9')
+        return c - '0';
+    if (c >= 'a' && c <= 'f')
+        return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F')
+        return c - 'A' + 10;
+    return -1;
+}
+
+char *tire_path_from_file_uri(const char *uri)
+{
+    const char *path = strncmp(uri, "file:", 5) == 0 ? uri + 5 : uri;
+    char *decoded, *out;
+    if (path[0] == '/' && path[1] == '/') { /* skip the authority, as urlparse does */
+        path = strchr(path + 2, '/');
+        if (!path)
+            path = "";
+    }
+    decoded = malloc(strlen(path) + 1);
+    if (!decoded)
+        return NULL;
+    for (out = decoded; *path && *path != '?' && *path != '#'; path++) {
+        if (path[0] == '%' && hex_digit(path[1]) >= 0 && hex_digit(path[2]) >= 0) {
+            *out++ = (char)(16 * hex_digit(path[1]) + hex_digit(path[2]));
+            path += 2;
+        } else {
+            *out++ = *path;
+        }
+    }
+    *out = '\0';
+    return decoded;
+}
+
+/* resolve_tir_path: file: URIs and absolute paths as given, else in the resources. */
+static char *resolve_tir_path(const char *name, const char *resources)
+{
+    char *path;
+    if (strncmp(name, "file:", 5) == 0)
+        return tire_path_from_file_uri(name);
+    if (name[0] == '/' || !resources)
+        return copy_string(name);
+    path = malloc(strlen(resources) + strlen(name) + 2);
+    if (path)
+        sprintf(path, "%s/%s", resources, name);
+    return path;
+}
+
+/* Loads the tir_file ``name`` into the tire, replacing any loaded one. 0, or nonzero with ``message``. */
+static int load_tir(Tire *tire, const char *name, char *message, size_t size)
+{
+    char error[TIR_ERROR_SIZE];
+    char *path = resolve_tir_path(name, tire->resources);
+    TirModel *tir = malloc(sizeof *tir);
+    char *copy = copy_string(name);
+    if (!path || !tir || !copy) {
+        snprintf(message, size, "parameter tir_file = '%s': out of memory", name);
+    } else if (tir_load(path, 1, tir, error, sizeof error) != 0) {
+        snprintf(message, size, "parameter tir_file = '%s' (%s): %s", name, path, error);
+    } else {
+        drop_tir(tire);
+        tire->tir = tir;
+        tire->tir_name = copy;
+        if (tir->warning[0])
+            tire_log(tire, TIRE_WARNING, "parameter tir_file = '%s': %s", name, tir->warning);
+        free(path);
+        return 0;
+    }
+    free(path);
+    free(tir);
+    free(copy);
+    return 1;
+}
+
+/* ---- The model ---- */
+
+static EquivalentSlip adhesion_slip(int value)
+{
+    return value == AdhesionModel_region ? SLIP_REGION : SLIP_DEFORMATION;
+}
+
+static EquivalentSlip sliding_slip(int value)
+{
+    switch (value) {
+    case SlidingModel_deformation:
+        return SLIP_DEFORMATION;
+    case SlidingModel_region:
+        return SLIP_REGION;
+    case SlidingModel_velocity:
+        return SLIP_VELOCITY;
+    default:
+        return SLIP_VELOCITY_COMPONENT;
+    }
+}
+
+static FrictionModel friction_model(int value)
+{
+    switch (value) {
+    case FrictionModel_collinear:
+        return FRICTION_COLLINEAR;
+    case FrictionModel_projection:
+        return FRICTION_PROJECTION;
+    default:
+        return FRICTION_MDR;
+    }
+}
+
+static MagicFormula channel(const double *real, ValueReference B, ValueReference C, ValueReference D,
+                            ValueReference E)
+{
+    MagicFormula mf = {real[B], real[C], real[D], real[E]};
+    return mf;
+}
+
+/* build_model on checked parameters, with the .tir curves already loaded. 0, or nonzero with ``message``. */
+static int configure_model(Tire *tire, char *message, size_t size)
+{
+    const TireValues *v = &tire->values;
+    CombinedSlip *model = &tire->model;
+    char reason[512]; /* the model's messages are one short sentence */
+    tire->magic_formula.x = channel(v->real, VR_Bx, VR_Cx, VR_Dx, VR_Ex);
+    tire->magic_formula.y = channel(v->real, VR_By, VR_Cy, VR_Dy, VR_Ey);
+    tire->magic_formula.z = channel(v->real, VR_Bz, VR_Cz, VR_Dz, VR_Ez);
+    model->pure_slip = tire->tir ? tir_pure_slip(tire->tir) : magic_formula_pure_slip(&tire->magic_formula);
+    model->adhesion = adhesion_slip(v->integer[VR_adhesion]);
+    model->sliding = sliding_slip(v->integer[VR_sliding]);
+    model->friction = friction_model(v->integer[VR_friction]);
+    model->rho_x = v->real[VR_rho_x];
+    model->rho_y = v->real[VR_rho_y];
+    model->v0 = v->real[VR_v0];
+    model->driving_correction = v->integer[VR_driving_correction] != 0;
+    model->carcass_compensation = v->integer[VR_carcass_compensation] != 0;
+    model->limit_slip_x = v->real[VR_limit_slip_x];
+    model->limit_slip_y = v->real[VR_limit_slip_y];
+    if (combined_slip_check(model, reason, sizeof reason) == 0)
+        return 0;
+    snprintf(message, size, "parameters {'adhesion': '%s', 'sliding': '%s', 'friction': '%s'}: %s",
+             equivalent_slip_name(model->adhesion), equivalent_slip_name(model->sliding),
+             friction_model_name(model->friction), reason);
+    return 1;
+}
+
+/* _model_for_step: the model of the current parameters. At initialisation
+ * (``load``) tir_file is read; steps keep the curves loaded then. */
+static int prepare_model(Tire *tire, int load, char *message, size_t size)
+{
+    Problems problems;
+    const char *tir_file = tire->values.string[VR_tir_file];
+    if (parameter_problems(&tire->values, &problems)) {
+        snprintf(message, size, "%s", problems.text);
+        return 1;
+    }
+    if (load) {
+        if (tir_file[0] == '\0')
+            drop_tir(tire);
+        else if (load_tir(tire, tir_file, message, size))
+            return 1;
+    }
+    return configure_model(tire, message, size);
+}
+
+/* The inputs after saturation, by value reference */
+typedef struct {
+    double value[VARIABLE_COUNT];
+} Inputs;
+
+static int saturation_index(ValueReference vr)
+{
+    int i;
+    for (i = 0; i < SATURATED_INPUT_COUNT; i++)
+        if (SATURATED_INPUTS[i] == vr)
+            return i;
+    return -1;
+}
+
+/* _conditioned_inputs: saturation with a warning on leaving the range. 0, or nonzero with ``message``. */
+static int condition_inputs(Tire *tire, Inputs *inputs, char *message, size_t size)
+{
+    size_t i;
+    for (i = 0; i < INPUT_COUNT; i++) {
+        ValueReference vr = INPUT_REFERENCES[i];
+        const VariableInfo *info = &VARIABLE_INFO[vr];
+        double value = tire->values.real[vr];
+        int k = saturation_index(vr);
+        char text[40];
+        if (!isfinite(value)) {
+            tire_format_real(value, text, sizeof text);
+            snprintf(message, size, "input %s = %s is not finite", info->name, text);
+            return 1;
+        }
+        if (k >= 0) {
+            double clipped = fmin(fmax(value, info->min), info->max);
+            int outside = clipped != value;
+            if (outside && !tire->values.saturated[k]) {
+                char low[40], high[40], result[40];
+                tire_format_real(value, text, sizeof text);
+                tire_format_real(info->min, low, sizeof low);
+                tire_format_real(info->max, high, sizeof high);
+                tire_format_real(clipped, result, sizeof result);
+                tire_log(tire, TIRE_WARNING, "input %s = %s outside [%s, %s]; saturated to %s", info->name, text, low,
+                         high, result);
+            }
+            tire->values.saturated[k] = outside;
+            value = clipped;
+        }
+        inputs->value[vr] = value;
+    }
+    return 0;
+}
+
+static int evaluate(Tire *tire, double lam, double alpha, const Inputs *inputs, char *message, size_t size)
+{
+    CombinedSlipResult r;
+    double *real = tire->values.real;
+    if (combined_slip_evaluate(&tire->model, lam, alpha, inputs->value[VR_v], inputs->value[VR_Fz], &r, message,
+                               size))
+        return 1;
+    real[VR_Fx] = r.Fx;
+    real[VR_Fy] = r.Fy;
+    real[VR_Mz] = r.Mz;
+    real[VR_Fx_adhesion] = r.Fx_adhesion;
+    real[VR_Fx_sliding] = r.Fx_sliding;
+    real[VR_Fy_adhesion] = r.Fy_adhesion;
+    real[VR_Fy_sliding] = r.Fy_sliding;
+    real[VR_Mz_lateral] = r.Mz_lateral;
+    real[VR_Mz_deformation] = r.Mz_deformation;
+    real[VR_psi] = r.psi;
+    return 0;
+}
+
+/* ---- The unit ---- */
+
+int tire_create(Tire *tire, const char *resources, TireLogger log, void *log_context)
+{
+    memset(tire, 0, sizeof *tire);
+    tire->log = log;
+    tire->log_context = log_context;
+    if (resources && !(tire->resources = copy_string(resources)))
+        return -1;
+    if (start_values(&tire->values)) {
+        free(tire->resources);
+        return -1;
+    }
+    return 0;
+}
+
+void tire_destroy(Tire *tire)
+{
+    tire_values_free(&tire->values);
+    drop_tir(tire);
+    free(tire->resources);
+    tire->resources = NULL;
+}
+
+int tire_reset(Tire *tire)
+{
+    TireValues fresh;
+    if (start_values(&fresh))
+        return -1;
+    tire_values_free(&tire->values);
+    tire->values = fresh;
+    drop_tir(tire);
+    return 0;
+}
+
+TireStatus tire_initialize(Tire *tire)
+{
+    char message[MESSAGE_SIZE];
+    Inputs inputs;
+    if (prepare_model(tire, 1, message, sizeof message) || condition_inputs(tire, &inputs, message, sizeof message)
+        || evaluate(tire, inputs.value[VR_lambda], inputs.value[VR_alpha], &inputs, message, sizeof message)) {
+        tire_log(tire, TIRE_ERROR, "initialisation failed: %s", message);
+        return TIRE_ERROR;
+    }
+    tire->values.lagged_lambda = inputs.value[VR_lambda];
+    tire->values.lagged_alpha = inputs.value[VR_alpha];
+    tire->values.initialized = 1;
+    return TIRE_OK;
+}
+
+TireStatus tire_step(Tire *tire, double step_size)
+{
+    char message[MESSAGE_SIZE];
+    char number[40];
+    Inputs inputs;
+    double lam, alpha;
+    const double *real = tire->values.real;
+    if (prepare_model(tire, 0, message, sizeof message) || condition_inputs(tire, &inputs, message, sizeof message)) {
+        tire_log(tire, TIRE_DISCARD, "step rejected: %s", message);
+        return TIRE_DISCARD;
+    }
+    if (!(isfinite(step_size) && step_size >= 0.0)) {
+        tire_format_real(step_size, number, sizeof number);
+        tire_log(tire, TIRE_DISCARD, "step rejected: step size %s must be finite and >= 0", number);
+        return TIRE_DISCARD;
+    }
+    lam = relaxed_slip(tire->values.lagged_lambda, inputs.value[VR_lambda], inputs.value[VR_v], step_size,
+                       real[VR_sigma_x]);
+    alpha = relaxed_slip(tire->values.lagged_alpha, inputs.value[VR_alpha], inputs.value[VR_v], step_size,
+                         real[VR_sigma_y]);
+    if (evaluate(tire, lam, alpha, &inputs, message, sizeof message)) {
+        tire_log(tire, TIRE_DISCARD, "step rejected: %s", message);
+        return TIRE_DISCARD;
+    }
+    tire->values.lagged_lambda = lam;
+    tire->values.lagged_alpha = alpha;
+    return TIRE_OK;
+}
+
+TireStatus tire_restore(Tire *tire, const TireValues *values)
+{
+    char message[MESSAGE_SIZE];
+    TireValues copy;
+    const char *tir_file = values->string[VR_tir_file];
+    if (tire_values_copy(&copy, values)) {
+        tire_log(tire, TIRE_ERROR, "restoring the FMU state failed: out of memory");
+        return TIRE_ERROR;
+    }
+    if (copy.initialized && tir_file[0] != '\0' && !(tire->tir_name && strcmp(tire->tir_name, tir_file) == 0)
+        && load_tir(tire, tir_file, message, sizeof message)) {
+        tire_values_free(&copy);
+        tire_log(tire, TIRE_ERROR, "restoring the FMU state failed: %s", message);
+        return TIRE_ERROR;
+    }
+    if (tir_file[0] == '\0')
+        drop_tir(tire);
+    tire_values_free(&tire->values);
+    tire->values = copy;
+    return TIRE_OK;
+}
+
+/* ---- Serialised values: each variable by kind (double, int, or length and
+ * bytes), then the lag state, in native byte order. ---- */
+
+typedef struct {
+    unsigned char *at;
+} Writer;
+
+static void put(Writer *w, const void *data, size_t size)
+{
+    memcpy(w->at, data, size);
+    w->at += size;
+}
+
+typedef struct {
+    const unsigned char *at;
+    size_t left;
+} Reader;
+
+static int take(Reader *r, void *data, size_t size)
+{
+    if (r->left < size)
+        return 1;
+    memcpy(data, r->at, size);
+    r->at += size;
+    r->left -= size;
+    return 0;
+}
+
+size_t tire_values_serialized_size(const TireValues *values)
+{
+    size_t vr, size = sizeof values->initialized + 2 * sizeof(double) + sizeof values->saturated;
+    for (vr = 0; vr < VARIABLE_COUNT; vr++) {
+        switch (VARIABLE_INFO[vr].kind) {
+        case KIND_REAL:
+            size += sizeof(double);
+            break;
+        case KIND_STRING:
+            size += sizeof(unsigned) + strlen(values->string[vr]);
+            break;
+        default:
+            size += sizeof(int);
+            break;
+        }
+    }
+    return size;
+}
+
+void tire_values_serialize(const TireValues *values, unsigned char *bytes)
+{
+    Writer w = {bytes};
+    size_t vr;
+    for (vr = 0; vr < VARIABLE_COUNT; vr++) {
+        switch (VARIABLE_INFO[vr].kind) {
+        case KIND_REAL:
+            put(&w, &values->real[vr], sizeof(double));
+            break;
+        case KIND_STRING: {
+            unsigned length = (unsigned)strlen(values->string[vr]);
+            put(&w, &length, sizeof length);
+            put(&w, values->string[vr], length);
+            break;
+        }
+        default:
+            put(&w, &values->integer[vr], sizeof(int));
+            break;
+        }
+    }
+    put(&w, &values->initialized, sizeof values->initialized);
+    put(&w, &values->lagged_lambda, sizeof(double));
+    put(&w, &values->lagged_alpha, sizeof(double));
+    put(&w, values->saturated, sizeof values->saturated);
+}
+
+static int is_flag(int value) { return value == 0 || value == 1; }
+
+static int read_string(Reader *r, char **string)
+{
+    unsigned length;
+    if (take(r, &length, sizeof length) || length > r->left || memchr(r->at, '\0', length))
+        return 1;
+    if (!(*string = malloc((size_t)length + 1)))
+        return 1;
+    take(r, *string, length);
+    (*string)[length] = '\0';
+    return 0;
+}
+
+static int read_variables(Reader *r, TireValues *values)
+{
+    size_t vr;
+    for (vr = 0; vr < VARIABLE_COUNT; vr++) {
+        switch (VARIABLE_INFO[vr].kind) {
+        case KIND_REAL:
+            if (take(r, &values->real[vr], sizeof(double)))
+                return 1;
+            break;
+        case KIND_STRING:
+            if (read_string(r, &values->string[vr]))
+                return 1;
+            break;
+        default:
+            if (take(r, &values->integer[vr], sizeof(int))
+                || (VARIABLE_INFO[vr].kind == KIND_BOOLEAN && !is_flag(values->integer[vr])))
+                return 1;
+            break;
+        }
+    }
+    return 0;
+}
+
+int tire_values_deserialize(TireValues *values, const unsigned char *bytes, size_t size, char *message,
+                            size_t message_size)
+{
+    Reader r = {bytes, size};
+    size_t i;
+    int valid;
+    memset(values, 0, sizeof *values);
+    valid = read_variables(&r, values) == 0 && take(&r, &values->initialized, sizeof values->initialized) == 0
+        && take(&r, &values->lagged_lambda, sizeof(double)) == 0 && take(&r, &values->lagged_alpha, sizeof(double)) == 0
+        && take(&r, values->saturated, sizeof values->saturated) == 0 && is_flag(values->initialized)
+        && r.left == 0;
+    for (i = 0; valid && i < SATURATED_INPUT_COUNT; i++)
+        valid = is_flag(values->saturated[i]);
+    if (valid)
+        return 0;
+    tire_values_free(values);
+    snprintf(message, message_size, "the serialized variable values are truncated, too long or out of range");
+    return 1;
+}

@@ -1,0 +1,276 @@
+"""Shared test vectors of the combined-slip model, for the native FMU.
+
+    python tests/make_native_vectors.py    # rewrites tests/data/native_vectors.json
+
+Each group is one FMU parameter set (variable names of
+combined_slip.interface) with the Python model's outputs at its points: a
+common set of edge points (λ = 0, α = 0, λ = ±1, |α| = π/2, v = 0, Fz ≤ 0,
+signed zeros, tiny and large slips and loads, speeds that saturate the
+velocity-invariant slips), a common random cloud, and points constructed on
+the partial/full-sliding boundary ψ = 1 of that group's limit slips. The
+groups cover every valid adhesion × sliding × friction combination with
+both driving_correction and carcass_compensation values, and variants with
+explicit limit slips, ρ ≠ 1, v0 ≠ 10, other Magic Formula coefficients and
+the shipped .tir files.
+
+The outputs are computed through combined_slip.cosim.build_model, the same
+path the FMUs take, so the vectors say what both FMUs must return.
+"""
+
+import itertools
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+TESTS = Path(__file__).resolve().parent
+ROOT = TESTS.parent
+sys.path.insert(0, str(ROOT / "fmu_src"))
+
+from combined_slip import interface  # noqa: E402
+from combined_slip.combined import PROJECTION_ONLY_SLIDING  # noqa: E402
+from combined_slip.cosim import build_model  # noqa: E402
+from combined_slip.slips import kinematics  # noqa: E402
+
+VECTORS = TESTS / "data" / "native_vectors.json"
+TIR_RESOURCES = ROOT / "fmu_src" / "combined_slip" / "data" / "tir"
+INPUTS = ("lambda", "alpha", "v", "Fz")
+OUTPUTS = tuple(v.name for v in interface.VARIABLES if v.causality == "output")
+DEFAULTS = {v.name: v.start for v in interface.VARIABLES}
+HALF_PI = 0.5 * math.pi
+CLOUD_SIZE = 40
+SEED = 20030606
+BOUNDARY_LOAD = 3000.0
+BOUNDARY_SPEED = 12.0
+# Slip angles along which ψ = 1 is constructed by solving for λ; α = 0 is pure
+# braking/driving (exact in any arithmetic), the others combine both slips.
+BOUNDARY_ANGLES = (0.0, 0.03, -0.08)
+SEARCH_FLOATS = 256  # floats looked at on each side of the bisected boundary
+
+
+def _edge_points():
+    lines = []
+    for alpha in (-0.3, 0.0, 0.05, 0.6):  # λ = 0
+        lines.append((0.0, alpha, 15.0, 4000.0))
+    for lam in (-0.7, -0.08, 0.03, 0.3):  # α = 0
+        lines.append((lam, 0.0, 15.0, 4000.0))
+    for alpha in (0.0, 0.1, -1.2):  # locked wheel
+        lines.append((1.0, alpha, 20.0, 5000.0))
+    for alpha in (0.0, 0.3):  # spinning wheel
+        lines.append((-1.0, alpha, 20.0, 5000.0))
+    for lam, alpha in ((0.0, 0.0), (0.1, 0.05), (1.0, 0.2), (-0.4, -0.1)):  # standstill
+        lines.append((lam, alpha, 0.0, 4000.0))
+    for lam, Fz in ((0.1, 0.0), (0.5, -300.0), (1.0, 0.0)):  # off the ground
+        lines.append((lam, 0.1, 10.0, Fz))
+    for lam in (0.0, 0.4, 1.0, -0.5):  # slip angle at ±π/2
+        lines.append((lam, HALF_PI, 10.0, 4000.0))
+        lines.append((lam, -HALF_PI, 10.0, 4000.0))
+    lines += [
+        (-0.0, 0.1, 10.0, 4000.0),  # signed zeros
+        (0.2, -0.0, 10.0, 4000.0),
+        (-0.0, -0.0, 10.0, 4000.0),
+        (1e-9, 0.0, 10.0, 4000.0),  # secant slopes near zero slip
+        (0.0, 1e-9, 10.0, 4000.0),
+        (-1e-9, -1e-9, 10.0, 4000.0),
+        (0.05, 0.02, 10.0, 1.0),  # light and heavy loads
+        (0.05, 0.02, 10.0, 1e5),
+        (0.6, 0.9, 60.0, 4000.0),  # (v/v0)|s̄| > 1: saturated velocity-invariant slips
+        (-0.9, -0.5, 45.0, 4000.0),
+        (0.99, 1.5, 30.0, 4000.0),
+    ]
+    return lines
+
+
+def _cloud():
+    rng = np.random.default_rng(SEED)
+    lam = rng.uniform(-1.0, 1.0, CLOUD_SIZE)
+    alpha = rng.uniform(-HALF_PI, HALF_PI, CLOUD_SIZE)
+    v = rng.uniform(0.0, 40.0, CLOUD_SIZE)
+    Fz = rng.uniform(-500.0, 9000.0, CLOUD_SIZE)
+    return [tuple(float(x) for x in row) for row in zip(lam, alpha, v, Fz)]
+
+
+def common_points():
+    """The points every group is evaluated at, edges first."""
+    return _edge_points() + _cloud()
+
+
+def _psi_margin(lam, alpha, limits):
+    """numerator − denominator of ψ = N/D at (λ, α): < 0 partial sliding, ≥ 0 full."""
+    kin = kinematics(np.asarray(lam, dtype=float), alpha, *limits)
+    return kin.numerator - kin.denominator
+
+
+def boundary_pair(alpha, limits, braking):
+    """(λ on ψ = 1 exactly, the next float inside partial sliding) at slip angle α, or None.
+
+    Bisects the margin down to neighbouring floats, then looks among the
+    nearby floats for one where N == D holds exactly; where no float does,
+    the first fully sliding one stands for the boundary. None where the
+    patch never fully slides on that side (a limit slip too large).
+    """
+    inside, outside = (0.0, 1.0) if braking else (0.0, -1.0)
+    if _psi_margin(outside, alpha, limits) < 0.0:
+        return None
+    while True:
+        middle = 0.5 * (inside + outside)
+        if middle in (inside, outside):
+            break
+        if _psi_margin(middle, alpha, limits) < 0.0:
+            inside = middle
+        else:
+            outside = middle
+    candidates = _floats_around(outside, SEARCH_FLOATS)
+    exact = candidates[_psi_margin(candidates, alpha, limits) == 0.0]
+    on_boundary = float(exact[np.argmin(np.abs(exact - outside))]) if exact.size else outside
+    return on_boundary, inside
+
+
+def _floats_around(x, count):
+    """The 2·count + 1 floats nearest x (≠ 0), in order: neighbouring floats of one sign have neighbouring bit patterns."""
+    bits = np.array(x, dtype=np.float64).view(np.int64) + np.arange(-count, count + 1)
+    return np.sort(bits.view(np.float64))
+
+
+def boundary_points(values):
+    """Points on ψ = 1 (and just inside it) for a parameter set, braking and driving."""
+    model = build_model(values, resources=TIR_RESOURCES)
+    limits = tuple(float(x) for x in model.limit_slips_at(BOUNDARY_LOAD))
+    points = []
+    for alpha, braking in itertools.product(BOUNDARY_ANGLES, (True, False)):
+        pair = boundary_pair(alpha, limits, braking)
+        if pair is None:
+            continue
+        on_boundary, inside = pair
+        points += [(on_boundary, alpha, BOUNDARY_SPEED, BOUNDARY_LOAD), (inside, alpha, BOUNDARY_SPEED, BOUNDARY_LOAD)]
+    return points
+
+
+def valid_combinations():
+    """(adhesion, sliding, friction) item names the model accepts, (adhesion, sliding, friction)."""
+    names = [[item for item, _, _ in interface.ENUMERATIONS[e]] for e in ("AdhesionModel", "SlidingModel", "FrictionModel")]
+    return [
+        (adhesion, sliding, friction)
+        for adhesion, sliding, friction in itertools.product(*names)
+        if sliding not in PROJECTION_ONLY_SLIDING or friction == "projection"
+    ]
+
+
+def _choice(adhesion, sliding, friction):
+    return {
+        "adhesion": interface.enumeration_value("AdhesionModel", adhesion),
+        "sliding": interface.enumeration_value("SlidingModel", sliding),
+        "friction": interface.enumeration_value("FrictionModel", friction),
+    }
+
+
+OTHER_MAGIC_FORMULA = {
+    "Bx": 12.0, "Cx": 1.6, "Dx": 1.1, "Ex": 0.5,
+    "By": 9.0, "Cy": 0.8, "Dy": 0.85, "Ey": 0.2,  # Cy < 1: the peak is D·sin(Cπ/2)
+    "Bz": 6.0, "Cz": 2.0, "Dz": 0.02, "Ez": -1.0,
+}
+
+
+def parameter_groups():
+    """(name, FMU parameters) of every group."""
+    groups = []
+    for (adhesion, sliding, friction), driving, carcass in itertools.product(
+        valid_combinations(), (True, False), (True, False)
+    ):
+        name = f"{adhesion}-{sliding}-{friction}-dc{int(driving)}-cc{int(carcass)}"
+        groups.append((name, dict(_choice(adhesion, sliding, friction), driving_correction=driving,
+                                  carcass_compensation=carcass)))
+    groups += [
+        ("limit-x", {"limit_slip_x": 0.12}),
+        ("limit-y", {"limit_slip_y": 0.3}),
+        ("limit-xy-region", dict(_choice("region", "region", "mdr"), limit_slip_x=0.2, limit_slip_y=0.15)),
+        ("rho-deformation", {"rho_x": 1.4, "rho_y": 0.7}),
+        ("rho-region-collinear", dict(_choice("region", "region", "collinear"), rho_x=0.6, rho_y=1.8)),
+        ("v0-velocity", {"v0": 25.0, "rho_x": 1.2}),
+        ("v0-velocity-component", dict(_choice("region", "velocity_component", "projection"), v0=4.0)),
+        ("magic-formula", dict(OTHER_MAGIC_FORMULA)),
+        ("magic-formula-region-mdr", dict(OTHER_MAGIC_FORMULA, **_choice("region", "velocity", "mdr"),
+                                          driving_correction=False)),
+    ]
+    if TIR_RESOURCES.is_dir():
+        groups += [
+            (f"tir-{path.stem}", {"tir_file": path.name, **choice})
+            for path, choice in zip(
+                sorted(TIR_RESOURCES.glob("*.tir")),
+                itertools.cycle([{}, _choice("region", "region", "mdr"), _choice("deformation", "velocity", "projection")]),
+            )
+        ]
+    return groups
+
+
+def evaluate(values, points):
+    """The Python model's outputs at ``points`` [(λ, α, v, Fz)], one row per point."""
+    model = build_model(values, resources=TIR_RESOURCES)
+    lam, alpha, v, Fz = (np.array(column, dtype=float) for column in zip(*points))
+    result = model.evaluate(lam, alpha, v, Fz)
+    return np.column_stack([getattr(result, name) for name in OUTPUTS])
+
+
+def refusals(values, points):
+    """{index: message} of the points at which the Python model raises.
+
+    A .tir file's curves can be unusable far outside the file's load range
+    (a stiffness ≤ 0 at 100 kN); such points have no reference output.
+    """
+    refused = {}
+    for index, point in enumerate(points):
+        try:
+            evaluate(values, [point])
+        except ValueError as error:
+            refused[index] = str(error)
+    return refused
+
+
+def make_vectors():
+    common = common_points()
+    groups = []
+    for name, parameters in parameter_groups():
+        values = dict(DEFAULTS, **parameters)
+        points = common + boundary_points(values)
+        refused = refusals(values, points)
+        kept = [p for index, p in enumerate(points) if index not in refused]
+        groups.append({
+            "name": name,
+            "parameters": parameters,
+            "boundary_points": [list(p) for p in points[len(common):]],
+            "refused": [[index, message] for index, message in sorted(refused.items())],
+            "outputs": evaluate(values, kept).tolist(),
+        })
+    return {
+        "about": "combined_slip outputs for the native FMU; regenerate with python tests/make_native_vectors.py",
+        "inputs": list(INPUTS),
+        "outputs": list(OUTPUTS),
+        "common_points": [list(p) for p in common],
+        "groups": groups,
+    }
+
+
+def group_points(vectors, group):
+    """The points of a group that have outputs, in the order of its outputs."""
+    points = [tuple(p) for p in vectors["common_points"]] + [tuple(p) for p in group["boundary_points"]]
+    refused = {index for index, _ in group["refused"]}
+    return [p for index, p in enumerate(points) if index not in refused]
+
+
+def load_vectors():
+    return json.loads(VECTORS.read_text(encoding="utf-8"))
+
+
+def main():
+    vectors = make_vectors()
+    VECTORS.parent.mkdir(exist_ok=True)
+    VECTORS.write_text(json.dumps(vectors, separators=(",", ":")) + "\n", encoding="utf-8")
+    count = sum(len(g["outputs"]) for g in vectors["groups"])
+    print(f"wrote {VECTORS.relative_to(ROOT)}: {len(vectors['groups'])} groups, {count} points, "
+          f"{VECTORS.stat().st_size / 1e6:.2f} MB")
+
+
+if __name__ == "__main__":
+    main()
