@@ -316,6 +316,23 @@ def test_undefined_combination_fails_initialisation(fmu_path):
         tire.close()
 
 
+def test_parameters_that_overflow_fail_instead_of_giving_inf(fmu_path):
+    """Dx = 1e305 is a valid number, but Dx·Fz overflows: a status, not an infinite force."""
+    tire, log = open_tire(fmu_path, {"Dx": 1e305})
+    try:
+        try:
+            tire.initialize(0.1, 0.02, 10.0, 4000.0)
+        except FMICallException as failure:
+            assert failure.status == FMI_ERROR
+        else:
+            with pytest.raises(FMICallException):
+                tire.step(0.0, 0.01, 0.1, 0.02, 10.0, 4000.0)
+        assert any("finite" in m for m in log.messages(FMI_ERROR) + log.messages(FMI_DISCARD)), list(log)
+        assert all(np.isfinite(tire.get(*OUTPUTS)))
+    finally:
+        tire.close()
+
+
 @pytest.mark.parametrize("name,value", [("rho_x", -2.0), ("Cy", 0.0), ("Ez", math.nan), ("sigma_y", -0.5)])
 def test_invalid_tunable_parameter_rejects_steps_until_fixed(fmu_path, name, value):
     tire, log = open_tire(fmu_path)

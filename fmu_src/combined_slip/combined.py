@@ -125,7 +125,7 @@ def _require(value, name, condition, message):
     if condition.ndim and condition.all():
         return
     bad = np.asarray(value)[~condition] if np.ndim(value) else value
-    first = np.ravel(bad)[0] if np.ndim(bad) else bad
+    first = float(np.ravel(bad)[0])
     raise ValueError(f"{name} {message}, got {first!r}")
 
 

@@ -18,8 +18,9 @@ Contract
 * λ outside [−1, 1], |α| > π/2 and v < 0 are saturated to the nearest valid
   value, with a warning each time the input leaves the valid range.
 * Fz ≤ 0 is a wheel off the ground: zero forces, no message.
-* A rejected step leaves the outputs and the state as they were, so outputs
-  are always finite.
+* A step whose outputs would not be finite (only extreme parameters can do
+  that) is rejected too. A rejected step leaves the outputs and the state as
+  they were, so outputs are always finite.
 * The state is the lagged slips (λ', α') of the relaxation (11), started at
   the inputs when initialisation ends; with zero relaxation lengths they
   follow the inputs.
@@ -182,9 +183,13 @@ class TireCoSimulation:
         return inputs
 
     def _evaluate(self, model, lam, alpha, inputs):
+        """Outputs at the given slips; ValueError, outputs untouched, if any is not finite."""
         result = model.evaluate(lam, alpha, inputs["v"], inputs["Fz"])
-        for name in OUTPUTS:
-            self.values[name] = float(getattr(result, name))
+        outputs = {name: float(getattr(result, name)) for name in OUTPUTS}
+        bad = [name for name, value in outputs.items() if not math.isfinite(value)]
+        if bad:
+            raise ValueError(f"outputs {bad} not finite at lambda={lam!r}, alpha={alpha!r}, inputs {inputs}")
+        self.values.update(outputs)
 
     def initialize(self):
         """End of initialisation: check parameters, start the lag at the inputs, compute outputs.
@@ -194,11 +199,11 @@ class TireCoSimulation:
         try:
             model = self._model_for_step()
             inputs = self._conditioned_inputs()
+            self._evaluate(model, inputs["lambda"], inputs["alpha"], inputs)
         except ValueError as error:
             self.log(ERROR, f"initialisation failed: {error}")
             raise
         self.lagged = (inputs["lambda"], inputs["alpha"])
-        self._evaluate(model, *self.lagged, inputs)
 
     def step(self, step_size):
         """Advance by ``step_size`` with the inputs held; False if the step is rejected."""
@@ -206,20 +211,19 @@ class TireCoSimulation:
             self.log(DISCARD, "step rejected: initialisation did not complete (see the error logged then)")
             return False
         try:
+            if not (math.isfinite(step_size) and step_size >= 0.0):
+                raise ValueError(f"step size {step_size!r} must be finite and >= 0")
             model = self._model_for_step()
             inputs = self._conditioned_inputs()
+            speed = inputs["v"]
+            lagged = (
+                relaxed_slip(self.lagged[0], inputs["lambda"], speed, step_size, self.values["sigma_x"]),
+                relaxed_slip(self.lagged[1], inputs["alpha"], speed, step_size, self.values["sigma_y"]),
+            )
+            self._evaluate(model, *lagged, inputs)
         except ValueError as error:
             self.log(DISCARD, f"step rejected: {error}")
             return False
-        if not (math.isfinite(step_size) and step_size >= 0.0):
-            self.log(DISCARD, f"step rejected: step size {step_size!r} must be finite and >= 0")
-            return False
-        speed = inputs["v"]
-        lagged = (
-            relaxed_slip(self.lagged[0], inputs["lambda"], speed, step_size, self.values["sigma_x"]),
-            relaxed_slip(self.lagged[1], inputs["alpha"], speed, step_size, self.values["sigma_y"]),
-        )
-        self._evaluate(model, *lagged, inputs)
         self.lagged = lagged
         return True
 
