@@ -7,6 +7,9 @@ the default variant. The C host is tests/c/host.c ("bench" mode), compiled
 here against the native FMU's sources. The pythonfmu binary does not link
 libpython, so in the C host it runs with libpython preloaded (LD_PRELOAD)
 and PYTHONPATH pointing at this interpreter's site-packages for numpy.
+A trivial pythonfmu FMU with the same variables, which copies an input to
+an output, runs in the same fmpy loop: the ratio to it is what the tire
+model adds to pythonfmu's own cost of a step.
 Build both FMUs first: python build_fmu.py
 """
 
@@ -27,6 +30,36 @@ HOST_SOURCE = ROOT / "tests" / "c" / "host.c"
 INPUTS = ("lambda", "alpha", "v", "Fz")
 OUTPUTS = ("Fx", "Fy", "Mz", "Fx_adhesion", "Fx_sliding", "Fy_adhesion", "Fy_sliding", "Mz_lateral",
            "Mz_deformation", "psi")
+
+
+TRIVIAL_SLAVE = f"""
+from pythonfmu import Fmi2Causality, Fmi2Slave, Real
+
+INPUTS, OUTPUTS = {INPUTS!r}, {OUTPUTS!r}
+
+
+class PassThroughTire(Fmi2Slave):
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.values = dict.fromkeys(INPUTS + OUTPUTS, 0.0)
+        for name in INPUTS + OUTPUTS:
+            causality = Fmi2Causality.input if name in INPUTS else Fmi2Causality.output
+            self.register_variable(Real(name, causality=causality, getter=lambda n=name: self.values[n],
+                                        setter=lambda value, n=name: self.values.__setitem__(n, value)))
+
+    def do_step(self, current_time, step_size):
+        self.values["Fx"] = -self.values["lambda"] * self.values["Fz"]
+        return True
+"""
+
+
+def build_trivial_fmu(folder):
+    """The pass-through pythonfmu FMU, built into ``folder``."""
+    from pythonfmu import FmuBuilder
+
+    script = Path(folder) / "PassThroughTire.py"
+    script.write_text(TRIVIAL_SLAVE)
+    return Path(FmuBuilder.build_FMU(script, dest=folder))
 
 
 def unpack(fmu):
@@ -111,6 +144,7 @@ def main(argv=None):
         host = compile_host(native_root / "sources", folder)
         native_host, _ = host_ns_per_step(host, native, args.host_steps, {"PATH": "/usr/bin:/bin"})
         python_host, python_exit = host_ns_per_step(host, python, args.python_steps, preload)
+        trivial_fmpy = fmpy_ns_per_step(build_trivial_fmu(folder), args.python_steps)
     native_fmpy = fmpy_ns_per_step(native, args.fmpy_steps)
     python_fmpy = fmpy_ns_per_step(python, args.python_steps)
 
@@ -119,11 +153,13 @@ def main(argv=None):
     print(f"  native FMU,    fmpy FMU2Slave loop:     {native_fmpy:12.1f}")
     print(f"  pythonfmu FMU, fmpy FMU2Slave loop:     {python_fmpy:12.1f}")
     print(f"  pythonfmu FMU, C host + LD_PRELOAD:     {python_host:12.1f}   ({libpython.name})")
+    print(f"  trivial pythonfmu FMU, fmpy loop:       {trivial_fmpy:12.1f}")
     print("ratios")
     print(f"  pythonfmu / native, both in the C host: {python_host / native_host:12.1f}   (target >= 20)")
     print(f"  pythonfmu / native, both in fmpy:       {python_fmpy / native_fmpy:12.1f}")
     print(f"  native in fmpy / native in the C host:  {native_fmpy / native_host:12.1f}   (fmpy's ctypes overhead)")
     print(f"  pythonfmu in fmpy / in the C host:      {python_fmpy / python_host:12.1f}")
+    print(f"  pythonfmu tire / trivial, both in fmpy: {python_fmpy / trivial_fmpy:12.1f}")
     print(f"native doStep in the C host <= 1 us: {'yes' if native_host <= 1000.0 else 'NO'}")
     if python_exit != 0:
         print(f"note: the C host running the pythonfmu FMU exited with status {python_exit} after timing: "
