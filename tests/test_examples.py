@@ -6,7 +6,6 @@ scripts' own ``compute_...`` functions and check the statements the report
 makes about each figure.
 """
 
-import importlib.util
 import sys
 from pathlib import Path
 
@@ -60,22 +59,13 @@ def test_docs_images_are_small(tmp_path):
         assert path.stat().st_size < 60_000
 
 
-def tir_file():
-    """The 185/80R14 property file, shipped with the package or in ../shared."""
-    for folder in (REPO / "fmu_src" / "combined_slip" / "data" / "tir", REPO.parent / "shared" / "data" / "tir"):
-        if (folder / "mf_185_80R14.tir").exists():
-            return folder / "mf_185_80R14.tir"
-    pytest.skip("mf_185_80R14.tir not found")
+TIR_FILE = REPO / "fmu_src" / "combined_slip" / "data" / "tir" / "mf_185_80R14.tir"
 
 
-@pytest.mark.skipif(
-    importlib.util.find_spec("combined_slip.pure_slip.tir") is None,
-    reason="combined_slip.pure_slip.tir (TirTire) not written yet",
-)
 def test_tir_option_feeds_the_scripts(tmp_path):
-    args = _common.parse_args("x.py", "", ["--tir", str(tir_file())])
+    args = _common.parse_args("x.py", "", ["--tir", str(TIR_FILE)])
     assert type(_common.pure_slip_model(args)).__name__ == "TirTire"
-    paths = fig23_pure_slip.main(["--out", str(tmp_path), "--tir", str(tir_file())])
+    paths = fig23_pure_slip.main(["--out", str(tmp_path), "--tir", str(TIR_FILE)])
     assert_pngs(paths, tmp_path, ["fig23_pure_slip"])
 
 
