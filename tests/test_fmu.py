@@ -316,6 +316,7 @@ def test_undefined_combination_fails_initialisation(fmu_path):
         tire.close()
 
 
+@pytest.mark.filterwarnings("ignore:overflow encountered:RuntimeWarning", "ignore:invalid value encountered:RuntimeWarning")
 def test_parameters_that_overflow_fail_instead_of_giving_inf(fmu_path):
     """Dx = 1e305 is a valid number, but Dx·Fz overflows: a status, not an infinite force."""
     tire, log = open_tire(fmu_path, {"Dx": 1e305})
