@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .combined import limit_slips_of, secant_slope
+from .combined import evaluation_load, limit_slips_of, secant_slope
 from .pure_slip import MagicFormulaTire
 from .slips import (
     kinematics,
@@ -43,12 +43,11 @@ class _Baseline:
     def evaluate(self, lam, alpha, v, Fz):
         """Combined (Fx, Fy) at slip (λ, α), speed v (unused) and load Fz."""
         lam, alpha, Fz = (np.asarray(x, dtype=float) for x in (lam, alpha, Fz))
-        on_ground = Fz > 0.0
-        load = np.where(on_ground, Fz, 1.0)
+        load = evaluation_load(self.pure_slip, Fz)
         limit_x, limit_y = self.limit_slips_at(load)
         kin = kinematics(lam, alpha, limit_x, limit_y)
         Fx, Fy = self._forces(kin, alpha, load, limit_x, limit_y)
-        on_ground = np.broadcast_to(on_ground, np.broadcast_shapes(lam.shape, alpha.shape, Fz.shape))
+        on_ground = np.broadcast_to(Fz > 0.0, np.broadcast_shapes(lam.shape, alpha.shape, Fz.shape))
         return BaselineResult(Fx * on_ground, Fy * on_ground)
 
 

@@ -63,7 +63,7 @@ from .partition import (
 )
 from .pure_slip import MagicFormulaTire
 from . import slips
-from .slips import kinematics, pure_normalised_slip_x, pure_normalised_slip_y
+from .slips import kinematics, pure_normalised_slip_x, pure_normalised_slip_y, saturated_ratio
 
 ADHESION_MODELS = ("deformation", "region")
 SLIDING_MODELS = ("deformation", "region", "velocity", "velocity_component")
@@ -81,6 +81,37 @@ def secant_slope(force, slip, stiffness):
     """
     at_zero = slip == 0.0
     return force / (slip + at_zero) - stiffness * at_zero
+
+
+def adhesion_scale(sigma, force, slip, complement, limit, stiffness, rho):
+    """A = Fa/(1 − ψ)² = 3ρ·σ·k(σ0)/p(ψ0), Properties 5 and 8 with (118), (126).
+
+    For the longitudinal part ``slip`` is λ0 and ``complement`` 1 − λ0
+    (σ0 = λ0/(1 − λ0)); for the lateral part they are sin α0 and cos α0
+    (σ0 = tan α0). ``force`` is the pure-slip curve at the equivalent slip and
+    ``sigma`` the combined slip component σx or σy (0 at full sliding).
+    """
+    psi0 = saturated_ratio(np.abs(slip), limit * complement)
+    return (3.0 * rho) * sigma * complement * secant_slope(force, slip, stiffness) / adhesion_denominator(psi0, rho)
+
+
+def sliding_friction_estimate(force, slip, complement, limit, stiffness, rho):
+    """μ̂·Fz = θ(σ0)·F0(σ0)/(ψ0²(3 − 2ψ0)), the fully sliding force the curve implies, > 0.
+
+    With the Γ factors multiplied out this is what Properties 6, 9, 11 and 13
+    scale; ``slip`` and ``complement`` as in :func:`adhesion_scale`.
+    """
+    reach = np.maximum(np.abs(slip), limit * complement)
+    return secant_slope(force, slip, stiffness) * reach / -adhesion_denominator(np.abs(slip) / reach, rho)
+
+
+def evaluation_load(pure_slip, Fz):
+    """Fz, with an unloaded wheel (Fz ≤ 0) moved to a load where the curves are regular.
+
+    The model's ``nominal_load`` if it has one, else 1 N; the forces there are
+    zeroed afterwards.
+    """
+    return np.where(Fz > 0.0, Fz, getattr(pure_slip, "nominal_load", 1.0))
 
 
 def derived_limit_slips(stiffness, peaks, carcass_compensation=True):
@@ -282,8 +313,7 @@ class CombinedSlip:
         """:meth:`evaluate` on validated inputs."""
         pure = self.pure_slip
         on_ground = np.broadcast_to(Fz > 0.0, np.broadcast_shapes(lam.shape, alpha.shape, v.shape, Fz.shape))
-        # An unloaded wheel is evaluated at a load where the curves are regular, then zeroed.
-        load = np.where(Fz > 0.0, Fz, getattr(pure, "nominal_load", 1.0))
+        load = evaluation_load(pure, Fz)
         c_lambda, c_alpha, c_z = pure.stiffness(load)
         for name, value in (("C_lambda", c_lambda), ("C_alpha", c_alpha)):
             _require(value, f"pure-slip stiffness {name}", value > 0.0, "must be > 0")
@@ -309,17 +339,9 @@ class CombinedSlip:
 
         # Adhesion, Properties 5 and 8: Fa = A·(1 − ψ)².
         lam0 = _longitudinal_slip(self.adhesion, kin, speed_ratio, limit_x)
-        scale_x = (
-            (3.0 * rho_x) * kin.sigma_x * (1.0 - lam0)
-            * secant_slope(fx_adhesion(lam0), lam0, c_lambda)
-            / adhesion_denominator(pure_normalised_slip_x(lam0, limit_x), rho_x)
-        )
+        scale_x = adhesion_scale(kin.sigma_x, fx_adhesion(lam0), lam0, 1.0 - lam0, limit_x, c_lambda, rho_x)
         slip, force = lateral_curve(self.adhesion)
-        scale_y = (
-            (3.0 * rho_y) * kin.sigma_y * slip.cos_alpha0
-            * secant_slope(force, slip.sin_alpha0, c_alpha)
-            / adhesion_denominator(pure_normalised_slip_y(slip.sin_alpha0, slip.cos_alpha0, limit_y), rho_y)
-        )
+        scale_y = adhesion_scale(kin.sigma_y, force, slip.sin_alpha0, slip.cos_alpha0, limit_y, c_alpha, rho_y)
         one_minus_psi = 1.0 - psi
         adhering = one_minus_psi * one_minus_psi
         Fax = scale_x * adhering
@@ -327,17 +349,9 @@ class CombinedSlip:
 
         # Sliding, Properties 6, 9, 11 and 13: Fs = −μ̂·Fz·ψ²(3 − 2ψ)·(cos βf, sin βf).
         lam0 = _longitudinal_slip(self.sliding, kin, speed_ratio, limit_x)
-        reach_x = np.maximum(np.abs(lam0), limit_x * (1.0 - lam0))
-        mu_x = (
-            secant_slope(fx_sliding(lam0), lam0, c_lambda) * reach_x
-            / -adhesion_denominator(np.abs(lam0) / reach_x, rho_x)
-        )
+        mu_x = sliding_friction_estimate(fx_sliding(lam0), lam0, 1.0 - lam0, limit_x, c_lambda, rho_x)
         slip, force = lateral_curve(self.sliding)
-        reach_y = np.maximum(np.abs(slip.sin_alpha0), limit_y * slip.cos_alpha0)
-        mu_y = (
-            secant_slope(force, slip.sin_alpha0, c_alpha) * reach_y
-            / -adhesion_denominator(np.abs(slip.sin_alpha0) / reach_y, rho_y)
-        )
+        mu_y = sliding_friction_estimate(force, slip.sin_alpha0, slip.cos_alpha0, limit_y, c_alpha, rho_y)
         cos_f, sin_f = sliding_direction(kin.cos_beta, kin.sin_beta, mu_x, mu_y, self.friction)
         sliding_load = sliding_load_fraction(psi)
         Fsx = -mu_x * sliding_load * cos_f
@@ -352,8 +366,7 @@ class CombinedSlip:
         if offsets is not None:
             mz_region = mz_region - offsets[2]
         abs_sin_f = np.abs(sin_f)
-        adhesive_share = (3.0 * rho_y) * adhering / adhesion_denominator(psi, rho_y)  # 1 − θy(ψ), (71b)
-        Mz_lateral = mz_region * abs_sin_f + adhesive_trail(psi, half_length) * adhesive_share * (
+        Mz_lateral = mz_region * abs_sin_f + adhesive_trail(psi, half_length) * adhesion_fraction(psi, rho_y) * (
             kin.sigma_y * slip.cos_alpha0 * secant_slope(fy_region, slip.sin_alpha0, c_alpha)
             - fy_region * abs_sin_f
         )
