@@ -78,10 +78,9 @@ def rewrite_zip(fmu, description, extra_files):
         shutil.move(rebuilt, fmu)
 
 
-def check_description(description, reference=None):
+def check_description(description):
     """Fail if ``description`` differs from the checked-in modelDescription.xml."""
-    reference = CHECKED_IN.read_text(encoding="utf-8") if reference is None else reference
-    if description != reference:
+    if description != CHECKED_IN.read_text(encoding="utf-8"):
         raise SystemExit(
             f"the generated modelDescription differs from {CHECKED_IN.relative_to(ROOT)}; "
             "run `python build_fmu.py --update-description` after an intended interface change"

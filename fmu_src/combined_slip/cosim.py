@@ -42,6 +42,7 @@ MODEL_PARAMETERS = MF_PARAMETERS + (
     "rho_x", "rho_y", "v0", "limit_slip_x", "limit_slip_y",
     "adhesion", "sliding", "friction", "driving_correction", "carcass_compensation", "tir_file",
 )
+MODEL_CHOICES = (("adhesion", "AdhesionModel"), ("sliding", "SlidingModel"), ("friction", "FrictionModel"))
 CHECKED_PARAMETERS = MODEL_PARAMETERS + ("sigma_x", "sigma_y")
 INPUTS = tuple(v.name for v in interface.VARIABLES if v.causality == "input")
 OUTPUTS = tuple(v.name for v in interface.VARIABLES if v.causality == "output")
@@ -79,7 +80,7 @@ def parameter_problems(values):
         check(f"E{channel}", lambda x: finite(x) and x <= 1.0, "must be finite and <= 1")
     for name in ("v0", "limit_slip_x", "limit_slip_y", "sigma_x", "sigma_y"):
         check(name, lambda x: finite(x) and x >= 0.0, "must be finite and >= 0")
-    for name, enumeration in (("adhesion", "AdhesionModel"), ("sliding", "SlidingModel"), ("friction", "FrictionModel")):
+    for name, enumeration in MODEL_CHOICES:
         valid = [value for _, value, _ in interface.ENUMERATIONS[enumeration]]
         check(name, lambda x: x in valid, f"must be one of {valid}")
     return problems
@@ -104,7 +105,7 @@ def build_model(values, resources=None):
         )
     choice = {
         name: interface.enumeration_item(enumeration, values[name])
-        for name, enumeration in (("adhesion", "AdhesionModel"), ("sliding", "SlidingModel"), ("friction", "FrictionModel"))
+        for name, enumeration in MODEL_CHOICES
     }
     limits = tuple(values[name] or None for name in ("limit_slip_x", "limit_slip_y"))
     try:
@@ -157,9 +158,6 @@ class TireCoSimulation:
         """The model of the current parameters, checked and rebuilt when they change."""
         key = tuple(self.values[name] for name in CHECKED_PARAMETERS)
         if key != self._model_key:
-            problems = parameter_problems(self.values)
-            if problems:
-                raise ParameterError("; ".join(problems))
             self._model = build_model(self.values, self.resources)
             self._model_key = key
         return self._model
