@@ -73,6 +73,24 @@ def test_description_is_the_checked_in_one(fmu_path, fmu_kind):
         build_fmu.native_builder().check_description(built, reference)
 
 
+def test_the_three_fmus_have_distinct_model_names_that_say_what_runs_them(built_fmus):
+    """A library browser lists modelName: the three tire FMUs, one interface, must not look identical."""
+    names, identifiers = {}, {}
+    for kind in ("python", "native", "native3"):
+        description = read_model_description(str(built_fmus[kind]))
+        names[kind] = description.modelName
+        identifiers[kind] = description.coSimulation.modelIdentifier
+    assert identifiers == {
+        "python": "CombinedSlipTire",
+        "native": "CombinedSlipTireNative",
+        "native3": "CombinedSlipTireNative3",
+    }
+    assert len(set(names.values())) == 3
+    assert "Python" in names["python"] and "pythonfmu" in names["python"]
+    assert names["native"].startswith("CombinedSlipTireNative ") and "FMI 2.0" in names["native"]
+    assert names["native3"].startswith("CombinedSlipTireNative3 ") and "FMI 3.0" in names["native3"]
+
+
 def test_description_declares_units_types_and_enumerations(fmu_path):
     description = read_model_description(str(fmu_path))
     units = {unit.name: unit for unit in description.unitDefinitions}

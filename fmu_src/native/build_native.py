@@ -45,7 +45,7 @@ FMI3_PLATFORM = "x86_64-linux"  # FMI 3.0 names binaries folders by platform tup
 FMI_LAYERS = {"fmi2": ("fmi/fmi2.c", "fmi/fmi2_api.h"), "fmi3": ("fmi/fmi3.c", "fmi/fmi3_api.h")}
 
 # Fields in which the native modelDescription may differ from the reference.
-ROOT_ATTRIBUTES_ALLOWED_TO_DIFFER = ("guid", "generationTool")
+ROOT_ATTRIBUTES_ALLOWED_TO_DIFFER = ("modelName", "guid", "generationTool")
 COSIMULATION_ATTRIBUTES_ALLOWED_TO_DIFFER = ("modelIdentifier", "needsExecutionTool")
 
 KIND = {

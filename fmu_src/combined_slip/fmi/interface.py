@@ -484,6 +484,21 @@ class Declaration:
 
 
 TIRE = Declaration(MODEL_NAME, DESCRIPTION, tuple(VARIABLES), ENUMERATIONS)
+# The modelName a tool's library browser lists, by modelIdentifier: the three tire FMUs share one
+# interface, so each names its implementation (the identifier, which names the binary, stays).
+TIRE_MODEL_NAMES = {
+    MODEL_NAME: f"{MODEL_NAME} (Python, pythonfmu)",
+    f"{MODEL_NAME}Native": f"{MODEL_NAME}Native (C, FMI 2.0)",
+    f"{MODEL_NAME}Native3": f"{MODEL_NAME}Native3 (C, FMI 3.0)",
+}
+
+
+def model_name(model_identifier, declaration=TIRE):
+    """The modelName attribute of the FMU ``model_identifier``: :data:`TIRE_MODEL_NAMES` for a tire FMU,
+    else the declaration's name."""
+    if declaration is TIRE:
+        return TIRE_MODEL_NAMES.get(model_identifier, declaration.model_name)
+    return declaration.model_name
 
 
 def enumeration_value(enumeration, item):
@@ -570,7 +585,7 @@ def model_description(
         "fmiModelDescription",
         {
             "fmiVersion": FMI_VERSION,
-            "modelName": declaration.model_name,
+            "modelName": model_name(model_identifier, declaration),
             "guid": guid(model_identifier, declaration),
             "description": declaration.description,
             "version": VERSION,
@@ -771,7 +786,7 @@ def model_description_3(model_identifier, generation_tool):
         "fmiModelDescription",
         {
             "fmiVersion": FMI3_VERSION,
-            "modelName": MODEL_NAME,
+            "modelName": model_name(model_identifier),
             "instantiationToken": instantiation_token(model_identifier),
             "description": DESCRIPTION,
             "version": VERSION,
