@@ -8,11 +8,14 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
+pytest.importorskip("pandas", reason="the sweep extra is not installed: pip install -e '.[sweep]'")
+pytest.importorskip("pyarrow", reason="the sweep extra is not installed: pip install -e '.[sweep]'")
+pytest.importorskip("zarr", reason="the sweep extra is not installed: pip install -e '.[sweep]'")
 pytest.importorskip("distributed", reason="the sweep extra is not installed: pip install -e '.[sweep]'")
 
+import pandas as pd
 import zarr
 from distributed import Client, LocalCluster
 
