@@ -8,10 +8,18 @@ in the report's units (λ in %, α in deg), forces in N and moments in N·m.
 
 import argparse
 import io
+import sys
 from pathlib import Path
 from typing import NamedTuple
 
-import matplotlib
+from combined_slip.extras import command_line, require
+
+try:
+    import matplotlib
+except ModuleNotFoundError:
+    with command_line(Path(sys.argv[0]).name):  # one line that says what to install, not a traceback
+        require("plotting", "matplotlib")
+    raise
 
 matplotlib.use("Agg")  # before pyplot: scripts and tests never open a window
 

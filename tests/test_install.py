@@ -158,3 +158,47 @@ def test_updating_the_description_is_refused_outside_a_checkout(installed, tmp_p
     done = run([str(scripts / "combined-slip-build-fmu"), "--update-description"], cwd=tmp_path)
     assert done.returncode == 2 and "run build_fmu.py in a checkout" in done.stderr
     assert list(tmp_path.iterdir()) == []
+
+
+def without_pythonfmu(tmp_path):
+    """The environment of an installed package without the fmu extra: pythonfmu cannot be imported."""
+    folder = tmp_path / "without"
+    folder.mkdir()
+    blocker = "import sys\nsys.modules['pythonfmu'] = None\n"
+    (folder / "sitecustomize.py").write_text(blocker, encoding="utf-8")
+    return {**{k: v for k, v in os.environ.items() if k != "PYTHONPATH"}, "PYTHONPATH": str(folder)}
+
+
+def test_without_pythonfmu_the_build_command_builds_the_c_fmus_and_says_what_the_python_one_needs(
+    installed, tmp_path
+):
+    _, scripts, _ = installed
+    command = [str(scripts / "combined-slip-build-fmu"), "--dist", "my_fmus"]
+    env = without_pythonfmu(tmp_path)
+    done = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, env=env, timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split("\n")[:2] == [
+        f"built {Path('my_fmus') / 'CombinedSlipTireNative.fmu'}",
+        f"built {Path('my_fmus') / 'CombinedSlipTireNative3.fmu'}",
+    ]
+    assert done.stderr.splitlines() == [
+        "combined-slip-build-fmu: skipped CombinedSlipTire.fmu: the pythonfmu FMU needs pythonfmu, "
+        "not installed: pip install 'combined-slip[fmu]'"
+    ]
+    assert sorted(path.name for path in (tmp_path / "my_fmus").iterdir()) == [
+        "CombinedSlipTireNative.fmu",
+        "CombinedSlipTireNative3.fmu",
+    ]
+
+
+def test_without_pythonfmu_asking_for_the_python_fmu_fails_with_the_same_line(installed, tmp_path):
+    _, scripts, _ = installed
+    command = [str(scripts / "combined-slip-build-fmu"), "--python", "--dist", "my_fmus"]
+    env = without_pythonfmu(tmp_path)
+    done = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, env=env, timeout=600)
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.splitlines() == [
+        "combined-slip-build-fmu: the pythonfmu FMU needs pythonfmu, "
+        "not installed: pip install 'combined-slip[fmu]'"
+    ]
+    assert not (tmp_path / "my_fmus").exists()

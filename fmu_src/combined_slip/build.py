@@ -28,6 +28,7 @@ import sys
 import zipfile
 from pathlib import Path
 
+from .extras import MISSING_EXTRA_STATUS, MissingExtra, require
 from .fmi import interface
 
 PACKAGE = Path(__file__).resolve().parent
@@ -163,6 +164,7 @@ def patched_wrapper(binary):
 
 def build_python(dist=DIST):
     """dist/CombinedSlipTire.fmu: the pythonfmu slave with combined_slip in its resources, privately named."""
+    require("the pythonfmu FMU", "pythonfmu")
     import pythonfmu
 
     if pythonfmu.__version__ != PYTHONFMU_VERSION:
@@ -212,7 +214,10 @@ def build_native(dist=DIST, platforms="linux64"):
     builder = native_builder()
     from platforms import select
 
-    return builder.build(dist, NATIVE_IDENTIFIER, python_description(), tir_resources(), select(platforms))
+    selected = select(platforms)
+    if any(platform.cross for platform in selected):
+        require("cross-compiling the native FMU", "ziglang")
+    return builder.build(dist, NATIVE_IDENTIFIER, python_description(), tir_resources(), selected)
 
 
 def build_native3(dist=DIST):
@@ -225,7 +230,11 @@ def build_native3(dist=DIST):
 
 
 def main(argv=None, default_dist=DIST):
-    """The command line; 0 when every FMU asked for is built."""
+    """The command line; 0 when every FMU asked for is built.
+
+    Asked for none, it builds all three, and without pythonfmu the two C ones, with one line on stderr
+    that the pythonfmu FMU needs the fmu extra. A missing extra for what was asked for exits with 2.
+    """
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
@@ -263,15 +272,21 @@ def main(argv=None, default_dist=DIST):
         )
         return 0
     every = not (args.python or args.native or args.native3)
-    built = []
-    if args.python or every:
-        built.append(build_python(args.dist))
-    if args.native or every:
-        built.append(build_native(args.dist, args.platforms))
-    if args.native3 or every:
-        built.append(build_native3(args.dist))
-    for fmu in built:
-        print(f"built {fmu}")
+    builds = (
+        (args.python, build_python, (args.dist,)),
+        (args.native, build_native, (args.dist, args.platforms)),
+        (args.native3, build_native3, (args.dist,)),
+    )
+    for asked, build, arguments in builds:
+        if not (asked or every):
+            continue
+        try:
+            print(f"built {build(*arguments)}")
+        except MissingExtra as missing:
+            # Without an FMU named, the C FMUs are worth building without pythonfmu.
+            if asked or build is not build_python:
+                parser.exit(MISSING_EXTRA_STATUS, f"{parser.prog}: {missing}\n")
+            print(f"{parser.prog}: skipped {PYTHON_IDENTIFIER}.fmu: {missing}", file=sys.stderr)
     return 0
 
 

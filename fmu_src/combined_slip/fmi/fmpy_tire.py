@@ -9,6 +9,8 @@ is opened.
 import itertools
 import os
 
+from ..extras import require
+
 
 class FmuTire:
     """A co-simulation FMU, FMI 2.0 or 3.0, run through fmpy's FMU2Slave or
@@ -23,6 +25,7 @@ class FmuTire:
     """
 
     def __init__(self, fmu_path, parameters=None, instance_name="tire", logger=None, description=None):
+        require("FmuTire", "fmpy")
         from fmpy import extract, read_model_description
 
         self.description = description or read_model_description(fmu_path)
@@ -110,6 +113,7 @@ class ExchangeTire:
     """
 
     def __init__(self, fmu_path, parameters=None, instance_name="tire", substeps=4):
+        require("ExchangeTire", "fmpy")
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Model
 
@@ -254,6 +258,7 @@ def logging_callbacks(logger):
     For any fmpy FMU2Slave; pass the number to :func:`release_logging_callbacks`
     once the instance is freed.
     """
+    require("logging_callbacks", "fmpy")
     from fmpy import calloc, free
     from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions
 

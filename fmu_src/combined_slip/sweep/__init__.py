@@ -22,20 +22,25 @@ This subpackage needs the ``sweep`` extra (``pip install -e ".[sweep]"``);
 the rest of ``combined_slip`` does not import it.
 """
 
-from .cases import grid
-from .config import read_config
-from .fmu_tasks import SIMULATIONS, FmuPlugin, Simulation
-from .library_grid import grid_arrays, write_grid
-from .run import read_trajectories, run_cases
+import importlib
 
-__all__ = [
-    "SIMULATIONS",
-    "FmuPlugin",
-    "Simulation",
-    "grid",
-    "grid_arrays",
-    "read_config",
-    "read_trajectories",
-    "run_cases",
-    "write_grid",
-]
+# The public names and their modules, imported on first use: the package imports without the sweep extra,
+# so that its command line can say what is missing instead of failing on an import.
+_EXPORTS = {
+    "SIMULATIONS": "fmu_tasks",
+    "FmuPlugin": "fmu_tasks",
+    "Simulation": "fmu_tasks",
+    "grid": "cases",
+    "grid_arrays": "library_grid",
+    "read_config": "config",
+    "read_trajectories": "run",
+    "run_cases": "run",
+    "write_grid": "library_grid",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)

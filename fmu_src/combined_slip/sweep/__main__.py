@@ -18,9 +18,15 @@ import sys
 import time
 from pathlib import Path
 
-from .config import read_config
-from .library_grid import write_grid
-from .run import run_cases
+from ..extras import command_line, require
+
+PROGRAM = "python -m combined_slip.sweep"
+with command_line(PROGRAM):  # before the imports that need the extra: one line, not their traceback
+    require("the sweep", "dask", "distributed", "pandas", "pyarrow", "zarr")
+
+from .config import read_config  # noqa: E402
+from .library_grid import write_grid  # noqa: E402
+from .run import run_cases  # noqa: E402
 
 
 @contextlib.contextmanager
@@ -92,7 +98,7 @@ def run_library_grid(library_grid, output, client, progress):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(
-        prog="python -m combined_slip.sweep",
+        prog=PROGRAM,
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

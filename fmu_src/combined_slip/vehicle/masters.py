@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..extras import require
 from .system import TIRES
 
 NANOSECONDS = 1_000_000_000
@@ -81,6 +82,7 @@ def _read_parameter_sets(ssp, parameter_sets):
 
 def run_fmpy(ssp, stop_time, step_size=1e-3, parameter_sets=None):
     """Simulate with ``fmpy.ssp.simulation.simulate_ssp``."""
+    require("run_fmpy", "fmpy")
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
@@ -116,6 +118,7 @@ def _libcosim_execution(ssp, step_size):
 
 def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None):
     """Simulate with libcosim's fixed-step algorithm; ``signals`` ("component.variable") to record."""
+    require("run_libcosim", "libcosimpy", "fmpy")
     from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
     from libcosimpy.CosimObserver import CosimObserver
 
