@@ -445,25 +445,24 @@ def test_invalid_tunable_parameter_rejects_steps_until_fixed(fmu_path, name, val
         tire.close()
 
 
-def test_log_messages_reach_fmpy_only_with_debug_logging(fmu_path):
-    printed = subprocess.run(
-        [
-            sys.executable,
-            "-c",
-            (
-                "from combined_slip.fmi.fmpy_tire import FmuTire\n"
-                f"tire = FmuTire({str(fmu_path)!r})\n"
-                "tire.initialize(5.0, 0.0, 10.0, 4000.0)\n"
-                "tire.step(0.0, 0.01, 5.0, 0.0, 10.0, 4000.0)\n"
-                "tire.close()\n"
-            ),
-        ],
-        capture_output=True,
-        text=True,
-        check=True,
+def test_a_saturated_input_is_logged_without_debug_logging_once_per_input_and_instance(fmu_path):
+    """α = 5 (degrees meant, radians read) is clipped to π/2: fmpy's own logger, debug logging off, prints
+    one warning per saturated input and instance, not one per step nor one per excursion."""
+    script = (
+        "from combined_slip.fmi.fmpy_tire import FmuTire\n"
+        "for name in ('first', 'second'):\n"
+        f"    tire = FmuTire({str(fmu_path)!r}, instance_name=name)\n"
+        "    tire.initialize(0.1, 5.0, 10.0, 4000.0)\n"
+        "    for k, (lam, alpha) in enumerate([(3.0, 5.0), (0.1, 0.1), (3.0, 5.0)]):  # out, in, out again\n"
+        "        tire.step(0.01 * k, 0.01, lam, alpha, 10.0, 4000.0)\n"
+        "    tire.close()\n"
     )
-    assert "saturated" not in printed.stdout + printed.stderr
-    tire, log = open_tire(fmu_path)
+    printed = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
+    half_pi = math.pi / 2
+    alpha = f"[WARNING] input alpha = 5.0 outside [{-half_pi!r}, {half_pi!r}]; saturated to {half_pi!r}"
+    lam = "[WARNING] input lambda = 3.0 outside [-1.0, 1.0]; saturated to 1.0"
+    assert printed.stdout.splitlines() == [alpha, lam, alpha, lam], printed.stderr
+    tire, log = open_tire(fmu_path)  # with debug logging on: the same warning, in its category
     try:
         tire.initialize(5.0, 0.0, 10.0, 4000.0)
     finally:

@@ -803,7 +803,9 @@ def test_an_unloaded_wheel_with_a_tir_file_gives_zeros_quietly(raw, unpacked):
     assert tire.messages() == []
 
 
-def test_logging_honours_the_debug_categories_and_always_reports_errors(raw):
+def test_logging_always_reports_warnings_and_errors_and_checks_the_categories(raw):
+    """Warnings (a saturated input, once per input) and errors reach the logger whatever the debug
+    categories, debug logging off included; an unknown category is an error."""
     tire = raw()
     tire.start()
     assert tire.inputs(0.1, 0.0, 10.0, 4000.0) == OK and tire.ExitInitializationMode() == OK
@@ -811,14 +813,17 @@ def test_logging_honours_the_debug_categories_and_always_reports_errors(raw):
     assert tire.SetDebugLogging(1, 1, only_discard) == OK
     assert tire.inputs(3.0, 0.0, 10.0, 4000.0) == OK and tire.DoStep(0.0, 0.01, 0) == OK  # saturation warning
     assert tire.inputs(0.1, math.nan, 10.0, 4000.0) == OK and tire.DoStep(0.0, 0.01, 0) == ERROR
-    assert tire.messages(WARNING) == [] and any("alpha = nan" in m for m in tire.messages(ERROR))
+    assert tire.messages(WARNING) == ["input lambda = 3.0 outside [-1.0, 1.0]; saturated to 1.0"]
+    assert any("alpha = nan" in m for m in tire.messages(ERROR))
     assert tire.SetDebugLogging(0, 0, None) == OK
+    assert tire.inputs(0.1, -2.0, 10.0, 4000.0) == OK and tire.DoStep(0.0, 0.01, 0) == OK
+    assert len(tire.messages(WARNING)) == 2 and "input alpha = -2.0 outside" in tire.messages(WARNING)[-1]
     assert tire.inputs(0.1, math.inf, 10.0, 4000.0) == OK and tire.DoStep(0.0, 0.01, 0) == ERROR
     assert any("alpha = inf" in m for m in tire.messages(ERROR))  # errors are logged without debug logging
     assert tire.set("adhesion", 2) == ERROR and "adhesion" in tire.messages(ERROR)[-1]
     unknown = (ctypes.c_char_p * 1)(b"logEverything")
     assert tire.SetDebugLogging(1, 1, unknown) == ERROR and "logEverything" in tire.messages(ERROR)[-1]
-    assert {category for _, category, _ in tire.log} == {"logStatusError"}
+    assert {category for _, category, _ in tire.log} == {"logStatusWarning", "logStatusError"}
 
 
 def test_status_queries_and_undeclared_capabilities(raw):

@@ -545,11 +545,11 @@ def test_malformed_file(tmp_path, case):
 
 
 def test_missing_file(tmp_path):
+    """A problem of the file as a whole names no line and no key."""
     path = str(tmp_path / "nowhere.tir")
-    with pytest.raises(
-        TirError, match=re.escape(f"{path}: line 0: -: cannot open file (No such file or directory)")
-    ):
+    with pytest.raises(TirError) as error:
         read_tir(path)
+    assert str(error.value) == f"{path}: cannot open file (No such file or directory)"
 
 
 @pytest.mark.parametrize("name", sorted(UNIT_VARIANTS))

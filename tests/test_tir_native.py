@@ -168,6 +168,7 @@ def test_missing_file_same_message(tir_check, tmp_path):
     path = str(tmp_path / "nowhere.tir")
     with pytest.raises(TirError) as error:
         read_tir(path)
+    assert str(error.value) == f"{path}: cannot open file (No such file or directory)"
     assert load_one(tir_check, path)[0] == f"ERROR {error.value}"
 
 

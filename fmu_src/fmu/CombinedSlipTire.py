@@ -22,8 +22,8 @@ takes those references before an exception leaves it.
 pythonfmu 0.7.0 forwards messages to the importer only with debug logging on,
 errors included, and hands them to its printf-style logger unescaped. So the
 messages of this slave go to the importer's fmi2CallbackLogger directly
-(:class:`ImporterLogger`): errors always, other messages when debug logging is
-on, with '%' doubled, as the native FMU does.
+(:class:`ImporterLogger`): warnings and errors always, other messages when
+debug logging is on, with '%' doubled, as the native FMU does.
 """
 
 import ctypes
@@ -107,7 +107,7 @@ class ImporterLogger:
 
     def __call__(self, status, message):
         category = CATEGORIES[status]
-        if status == Fmi2Status.error or self.enabled(category):
+        if status in (Fmi2Status.warning, Fmi2Status.error) or self.enabled(category):
             text = message.replace("%", "%%").encode("utf-8", "replace")  # the callback takes a printf format
             self.callback(self.environment, self.name, int(status), category.encode(), text)
 

@@ -20,7 +20,8 @@ Contract
   step can fix a bad input or parameter, and a master that retries a
   discarded step would spin.
 * λ outside [−1, 1], |α| > π/2 and v < 0 are saturated to the nearest valid
-  value, with a warning each time the input leaves the valid range.
+  value, with a warning the first time, once per input and instance (the FMUs
+  log it with debug logging off too).
 * Fz ≤ 0 is a wheel off the ground: zero forces, no message. A load outside
   the range of a ``tir_file``'s curves (FZMIN, FZMAX) is read at the nearest
   end and the forces scaled by the load, with a warning once per instance.
@@ -264,7 +265,7 @@ class TireCoSimulation:
                         WARNING,
                         f"input {name} = {value!r} outside [{low!r}, {high!r}]; saturated to {clipped!r}",
                     )
-                self.saturated[name] = outside
+                    self.saturated[name] = True  # warned: once per input and instance
                 value = clipped
             inputs[name] = value
         return inputs

@@ -303,7 +303,10 @@ def _lower(text):
 
 
 def _message(path, line, key, what):
-    return f"{path}: line {line}: {key}: {what}"
+    """``path: line N: KEY: what``, without ``line 0:`` (the file as a whole) and ``-:`` (no key)."""
+    where = f" line {line}:" if line else ""
+    named = f" {key}:" if key != "-" else ""
+    return f"{path}:{where}{named} {what}"
 
 
 def _number(text):

@@ -411,7 +411,7 @@ static int saturation_index(ValueReference vr)
     return -1;
 }
 
-/* _conditioned_inputs: saturation with a warning on leaving the range. 0, or nonzero with ``message``. */
+/* _conditioned_inputs: saturation, warned of once per input. 0, or nonzero with ``message``. */
 static int condition_inputs(Tire *tire, Inputs *inputs, char *message, size_t size)
 {
     size_t i;
@@ -437,8 +437,8 @@ static int condition_inputs(Tire *tire, Inputs *inputs, char *message, size_t si
                 format_real(clipped, result, sizeof result);
                 tire_log(tire, UNIT_WARNING, "input %s = %s outside [%s, %s]; saturated to %s", info->name,
                          text, low, high, result);
+                tire->values.saturated[k] = 1; /* warned: once per input and instance */
             }
-            tire->values.saturated[k] = outside;
             value = clipped;
         }
         inputs->value[vr] = value;

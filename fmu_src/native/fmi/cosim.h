@@ -22,7 +22,7 @@ typedef struct {
     char *string[VARIABLE_COUNT]; /* String variables, owned; NULL for the other kinds */
     int initialized;              /* initialisation has ended: the lag state exists */
     double lagged_lambda, lagged_alpha;
-    int saturated[SATURATED_INPUT_COUNT]; /* SATURATED_INPUTS[i] was outside its range at the last step */
+    int saturated[SATURATED_INPUT_COUNT]; /* SATURATED_INPUTS[i] was saturated, and warned of, before */
     int load_range_warned;                /* a load outside the tir_file's range has been reported */
 } TireValues;
 

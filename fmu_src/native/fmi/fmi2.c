@@ -150,12 +150,13 @@ static void emit(fmi2CallbackLogger logger, fmi2ComponentEnvironment environment
     logger(environment, name, status, LOG_CATEGORY_NAMES[category_of(status)], escaped);
 }
 
-/* Errors always reach the logger; other messages when debug logging is on for their category. */
+/* Warnings and errors always reach the logger (a warning is the user's input saturated, or a load outside
+ * the .tir's range, once per instance); other messages when debug logging is on for their category. */
 static int passes_filter(const Instance *instance, fmi2Status status)
 {
     if (!instance->logger)
         return 0;
-    if (status >= fmi2Error)
+    if (status == fmi2Warning || status >= fmi2Error)
         return 1;
     return instance->logging_on
            && (instance->category_on[category_of(status)] || instance->category_on[LOG_logAll]);

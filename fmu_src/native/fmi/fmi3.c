@@ -124,12 +124,13 @@ static LogCategory category_of(fmi3Status status)
     }
 }
 
-/* Errors always reach the logger; other messages when debug logging is on for their category. */
+/* Warnings and errors always reach the logger (a warning is the user's input saturated, or a load outside
+ * the .tir's range, once per instance); other messages when debug logging is on for their category. */
 static int passes_filter(const Instance *instance, fmi3Status status)
 {
     if (!instance->logger)
         return 0;
-    if (status >= fmi3Error)
+    if (status == fmi3Warning || status >= fmi3Error)
         return 1;
     return instance->logging_on
            && (instance->category_on[category_of(status)] || instance->category_on[LOG_logAll]);

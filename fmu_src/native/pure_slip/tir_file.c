@@ -382,7 +382,13 @@ static int fail(const Parser *p, long line, const char *key, const char *format,
     vsnprintf(what, sizeof what, format, args);
     va_end(args);
     if (p->error != NULL && p->error_size > 0) {
-        snprintf(p->error, p->error_size, "%s: line %ld: %s: %s", p->path, line, key, what);
+        /* Without "line 0:" (the file as a whole) and "-:" (no key), as in tir_file.py. */
+        char where[32] = "", named[WHAT_SIZE] = "";
+        if (line != 0)
+            snprintf(where, sizeof where, " line %ld:", line);
+        if (strcmp(key, "-") != 0)
+            snprintf(named, sizeof named, " %s:", key);
+        snprintf(p->error, p->error_size, "%s:%s%s %s", p->path, where, named, what);
     }
     return 1;
 }
