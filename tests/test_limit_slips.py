@@ -118,3 +118,70 @@ def test_curve_rule_reproduces_pure_slip_and_stays_finite():
     np.testing.assert_allclose(
         model.evaluate(0.0, alpha[0], model.v0, FZ).Fy, tire.fy0(alpha[0], FZ), atol=1e-9 * FZ
     )
+
+
+# A brush curve with ρ = μa/μs = 1.2 on both axes, so that it peaks inside the adhesion range:
+# Cx = 60000 N, Cy = 40000 N, μax = 1.2, μsx = 1.0, μay = 0.9, μsy = 0.75, at Fz = 4000 N.
+PEAKED_BRUSH = BrushTire(Cx=60000.0, Cy=40000.0, mu_ax=1.2, mu_sx=1.0, mu_ay=0.9, mu_sy=0.75)
+PEAKED_RHO = 1.2
+# By hand, from μs·Fz = C·σ°/(3ρ) (the brush force's sliding level, (52)-(53)), σ° = 3·ρ·μs·Fz/C = 3·μa·Fz/C:
+#   σx° = 3 · 1.2 · 4000 / 60000 = 0.24,   σy° = 3 · 0.9 · 4000 / 40000 = 0.27.
+PEAKED_LIMITS = (0.24, 0.27)
+# F/(C·σ°) = ψ(1 − ψ)² + ψ²(3 − 2ψ)/(3ρ) has dF/dψ ∝ (1 − ψ)(1 − 3ψ + 2ψ/ρ), zero at ψ* = ρ/(3ρ − 2) = 0.75:
+#   σx* = 0.75 · 0.24 = 0.18,   σy* = 0.75 · 0.27 = 0.2025.
+PEAKED_PEAKS = (0.18, 0.2025)
+
+
+def test_the_curve_rule_gives_the_hand_derived_limit_slips_of_a_peaked_brush_curve():
+    """The fit of the curve alone (no limit slips told) returns σ° = 3·μa·Fz/C, derived above."""
+    fitted = ls.curve_limit_slips(CurvesOnly(PEAKED_BRUSH), FZ, rho_x=PEAKED_RHO, rho_y=PEAKED_RHO)
+    np.testing.assert_allclose([float(value) for value in fitted], PEAKED_LIMITS, rtol=1e-9)
+    model = CombinedSlip(
+        CurvesOnly(PEAKED_BRUSH), rho_x=PEAKED_RHO, rho_y=PEAKED_RHO, limit_slip_rule="curve"
+    )
+    np.testing.assert_allclose([float(value) for value in model.limit_slips_at(FZ)], PEAKED_LIMITS, rtol=1e-9)
+
+
+def test_the_fitted_samples_reach_the_peak_of_the_curve_and_no_further():
+    """The least-squares samples run from near zero up to the curve's peak, on each side fitted: their
+    largest slip is σ*·(1 − 1/(2N)) of the hand-derived peak σ* (mid-points of N equal steps)."""
+    curves = CurvesOnly(PEAKED_BRUSH)
+    zero = np.zeros(1)
+    last = 1.0 - 0.5 / ls.FIT_POINTS
+
+    def fx(lam):
+        return curves.fx0(lam, np.full(1, FZ))
+
+    def fy(alpha):
+        return curves.fy0(alpha, np.full(1, FZ))
+
+    sigma_x, force_x = ls._side_samples(
+        fx, fx(zero), ls.SEARCH_LIMIT["x"], lambda lam: lam / (1.0 - lam), lambda s: s / (1.0 + s), 1.0
+    )
+    assert sigma_x.shape == (ls.FIT_POINTS, 1)
+    assert float(sigma_x.max()) == pytest.approx(PEAKED_PEAKS[0] * last, rel=1e-6)
+    assert float(sigma_x.min()) == pytest.approx(PEAKED_PEAKS[0] * 0.5 / ls.FIT_POINTS, rel=1e-6)
+    assert np.all(force_x > 0.0) and np.all(np.diff(force_x[:, 0]) > 0.0)  # rising all the way to the peak
+    for direction in (1.0, -1.0):
+        sigma_y, _ = ls._side_samples(fy, fy(zero), ls.SEARCH_LIMIT["y"], np.tan, np.arctan, direction)
+        assert float(sigma_y.max()) == pytest.approx(PEAKED_PEAKS[1] * last, rel=1e-6)
+
+
+def test_the_fitted_samples_reach_the_closed_form_peak_of_a_magic_formula():
+    """With E = 0, D·sin(C·arctan(B·λ)) peaks where C·arctan(B·λ) = π/2: λ* = tan(π/(2C))/B; the
+    samples end there (in σ = λ/(1 − λ)), and curve_peak_slips finds the same peak."""
+    curve = combined_slip.MagicFormula(B=12.0, C=1.7, D=1.05, E=0.0)
+    tire = MagicFormulaTire(x=curve)
+    peak_lambda = np.tan(np.pi / (2.0 * 1.7)) / 12.0  # 0.10797...
+    peak_sigma = peak_lambda / (1.0 - peak_lambda)
+    loads = np.full(1, FZ)
+    sigma, _ = ls._side_samples(
+        lambda lam: tire.fx0(lam, loads),
+        tire.fx0(np.zeros(1), loads),
+        ls.SEARCH_LIMIT["x"],
+        lambda lam: lam / (1.0 - lam),
+        lambda s: s / (1.0 + s),
+        1.0,
+    )
+    assert float(sigma.max()) == pytest.approx(peak_sigma * (1.0 - 0.5 / ls.FIT_POINTS), rel=1e-6)
+    assert float(ls.curve_peak_slips(tire, FZ)[0]) == pytest.approx(peak_sigma, rel=1e-6)
