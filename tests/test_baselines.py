@@ -251,6 +251,31 @@ def test_dugoff_formula():
     )
 
 
+@pytest.mark.parametrize("L", [0.05, 0.3, 0.55, 0.8, 0.95, 0.999, 1.001, 1.5])
+@pytest.mark.parametrize("direction", [0.0, 0.3, 0.9, 1.4, np.pi / 2], ids=lambda d: f"{d:.2f}rad")
+def test_dugoff_saturating_branch_against_the_printed_formula(L, direction):
+    """Where the linear force exceeds half the friction (L < 1), Dugoff's F = C·slip/(1 − s)·L(2 − L).
+
+    Dugoff, Fancher and Segel (1970): with s = λ and R = √((Cs·s)² + (Cα·tan α)²), the forces are
+    Fx = −Cs·s/(1 − s)·f(L), Fy = −Cα·tan α/(1 − s)·f(L), L = μFz(1 − s)/(2R), f(L) = L(2 − L) for L < 1,
+    else 1. The point is built for the given L and direction θ of (Cs·s, Cα·tan α) = R·(cos θ, sin θ):
+    μFz = 1/|(cos θ/Fx*, sin θ/Fy*)| (the ellipse of the peaks Fx* = Fz, Fy* = 0.95 Fz of the default
+    tire), and L = μFz(1 − R·cos θ/Cs)/(2R) solved for R gives R = μFz/(2L + μFz·cos θ/Cs).
+    """
+    c_s, c_alpha = 19.0 * FZ, 11.0 * 1.3 * 0.95 * FZ  # (BCD)x·Fz and (BCD)y·Fz of the default tire
+    cos, sin = np.cos(direction), np.sin(direction)
+    mu_fz = 1.0 / np.hypot(cos / FZ, sin / (0.95 * FZ))
+    root = mu_fz / (2.0 * L + mu_fz * cos / c_s)
+    s, alpha = root * cos / c_s, np.arctan(root * sin / c_alpha)
+    assert mu_fz * (1 - s) / (2 * root) == pytest.approx(L, rel=1e-12)  # the point has the L asked for
+    linear_x, linear_y = c_s * s / (1 - s), c_alpha * np.tan(alpha) / (1 - s)
+    assert (np.hypot(linear_x, linear_y) > 0.5 * mu_fz) == (L < 1)  # the saturating branch, or not
+    f = L * (2 - L) if L < 1 else 1.0
+    r = Dugoff(TIRE).evaluate(s, alpha, 10.0, FZ)
+    assert float(r.Fx) == pytest.approx(-linear_x * f, rel=1e-12, abs=1e-9)
+    assert float(r.Fy) == pytest.approx(-linear_y * f, rel=1e-12, abs=1e-9)
+
+
 def test_tmeasy_formula():
     """Rill's normalised slip and the generalised characteristic from the two pure-slip curves."""
     sx_peak, sy_peak = (float(v) for v in curve_peak_slips(TIRE, FZ))
