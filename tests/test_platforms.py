@@ -34,10 +34,21 @@ WINDOWS_RUNTIME = re.compile(r"(api-ms-win-crt-[a-z]+-l1-1-0|KERNEL32)\.dll\Z")
 MACHO_HEADER_SYMBOLS = {"__mh_dylib_header", "___dso_handle"}
 
 
+# The Debian packages of the tools the platform checks run (.ci/run installs them when run as root).
+APT_PACKAGES = {
+    "llvm-nm": "llvm",
+    "llvm-objdump": "llvm",
+    "llvm-readelf": "llvm",
+    "wine": "wine wine64",
+    QEMU: "qemu-user-static",
+}
+
+
 def needs(*tools):
     missing = [tool for tool in tools if shutil.which(tool) is None]
     if missing:
-        pytest.skip(f"{', '.join(missing)} not installed (.ci/run installs it with apt-get when run as root)")
+        packages = " ".join(dict.fromkeys(APT_PACKAGES[tool] for tool in missing))
+        pytest.skip(f"{', '.join(missing)} not installed: apt-get install {packages}")
 
 
 def zig_or_skip():
