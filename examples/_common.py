@@ -102,7 +102,11 @@ def build_parser(script, description):
             metavar="B,C,D,E",
             help=f"Magic Formula coefficients of {what}, D per unit load",
         )
-    parser.add_argument("--Fz", type=float, default=DEFAULT_LOAD, help="normal load in N (default: 4000)")
+    parser.add_argument(
+        "--Fz",
+        type=float,
+        help=f"normal load in N (default: the --tir file's FNOMIN, else {DEFAULT_LOAD:g})",
+    )
     parser.add_argument(
         "--v0", type=positive_float, help="speed of the pure-slip curves in m/s (default: the model's)"
     )
@@ -122,10 +126,11 @@ def validate_args(parser, args):
 
     Checks that the .tir and Magic Formula options are exclusive, that Fz > 0
     and that the .tir file loads, so that no bad option ends in a traceback.
+    Without --Fz the load is the .tir file's rated load FNOMIN, else DEFAULT_LOAD.
     """
     if args.tir is not None and any(getattr(args, f"mf_{c}") is not None for c in "xyz"):
         parser.error("--tir and --mf-x/--mf-y/--mf-z are exclusive")
-    if not args.Fz > 0.0:
+    if args.Fz is not None and not args.Fz > 0.0:
         parser.error(f"--Fz must be > 0, got {args.Fz}")
     if args.tir is not None:
         try:
@@ -133,10 +138,14 @@ def validate_args(parser, args):
         except TirError as error:
             parser.error(f"--tir: {error}")
         args.tire_name = args.tir.name
+        if args.Fz is None:
+            args.Fz = args.pure_slip.tir.coefficient("FNOMIN")
     else:
         channels = {c: getattr(args, f"mf_{c}") for c in "xyz" if getattr(args, f"mf_{c}") is not None}
         args.pure_slip = MagicFormulaTire(**channels)
         args.tire_name = "Magic Formula (--mf-*)" if channels else "default Magic Formula"
+    if args.Fz is None:
+        args.Fz = DEFAULT_LOAD
     return args
 
 

@@ -95,6 +95,16 @@ def test_options_build_the_models():
     assert args.out == REPO / "examples" / "output" / "fig"
 
 
+def test_the_load_defaults_to_the_tir_files_fnomin():
+    truck = _common.parse_args("fig.py", "", ["--tir", "truck_335_65R22_5_G275MSA_95psi.tir"])
+    assert truck.Fz == 29912.0  # its FNOMIN
+    sedan = _common.parse_args("fig.py", "", ["--tir", "sedan_245_40R18_pac2002.tir"])
+    assert sedan.Fz == 4850.0  # FNOMIN, not the scaled LFZO·FNOMIN of its curves
+    given = _common.parse_args("fig.py", "", ["--tir", "truck_335_65R22_5_G275MSA_95psi.tir", "--Fz", "3000"])
+    assert given.Fz == 3000.0
+    assert _common.parse_args("fig.py", "", []).Fz == _common.DEFAULT_LOAD
+
+
 @pytest.mark.parametrize(
     "argv",
     [
