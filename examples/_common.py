@@ -220,8 +220,8 @@ def plot_sweep(sweep, title):
         for ax in column:
             ax.grid(True, alpha=0.3)
     label_parts_rows(axes[:, 0])
-    parts_legend(axes[0, -1], reference=sweep.reference is not None)
-    parts_legend(axes[2, -1], reference=False, moment=True)
+    parts_legend(fig, "outside right upper", reference=sweep.reference is not None)
+    parts_legend(fig, "outside right lower", reference=False, moment=True)
     fig.suptitle(title)
     return fig
 
@@ -255,16 +255,22 @@ def label_parts_rows(axes):
         ax.set_ylabel(text)
 
 
-def parts_legend(ax, reference=True, moment=False):
-    """Legend of the line styles of :func:`plot_parts` (forces, or the moment)."""
+def parts_legend(fig, loc, reference=True, moment=False):
+    """Legend of the line styles of :func:`plot_parts` (forces, or the moment), beside the axes at ``loc``.
+
+    Outside the axes, so that it covers no curve; the primes of M′z and M″z
+    are set in mathtext, where they are legible at legend size.
+    """
     if moment:
-        styles = [("Mz", TOTAL), ("M′z", SLIDING), ("M″z", ADHESION)]
+        styles = [("$M_z$", TOTAL), ("$M'_z$, lateral force", SLIDING), ("$M''_z$, deformation", ADHESION)]
+        title = "moment"
     else:
         styles = [("total", TOTAL), ("adhesion", ADHESION), ("sliding", SLIDING)]
+        title = "forces"
     handles = [plt.Line2D([], [], color="k", label=text, **style) for text, style in styles]
     if reference:
         handles.append(plt.Line2D([], [], label="pure-slip model", **REFERENCE))
-    ax.legend(handles=handles, fontsize="small")
+    fig.legend(handles=handles, loc=loc, fontsize="small", title=title, title_fontsize="small")
 
 
 def new_figure(rows, columns, figsize=FIGURE_SIZE, **kwargs):

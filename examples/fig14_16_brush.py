@@ -62,18 +62,33 @@ def compute_brush_envelope(brush, Fz, alphas_deg=ENVELOPE_ALPHAS_DEG, points=201
     return np.asarray(alphas_deg, dtype=float), forces.Fx, forces.Fy
 
 
+# α = 10° and 20° share the friction ellipse once both slips slide fully: the lower
+# angle is drawn wide and pale, the higher one dashed on top, so both stay visible.
+ENVELOPE_STYLES = (
+    dict(linestyle="-", linewidth=1.6),
+    dict(linestyle="-", linewidth=5.0, alpha=0.45),
+    dict(linestyle="--", linewidth=1.8),
+)
+
+
 def plot_brush_envelope(alphas_deg, Fx, Fy, Fz):
     """Fig. 16: −Fy against −Fx for λ from 0 (on the −Fy axis) to 100 %."""
-    fig, axes = _common.new_figure(1, 1, figsize=(6.4, 5.6))
+    fig, axes = _common.new_figure(1, 1, figsize=(7.2, 6.4))
     ax = axes[0, 0]
-    for alpha, fx, fy in zip(alphas_deg, Fx, Fy):
-        ax.plot(-fx, -fy, label=f"α = {alpha:g}°")
-    ax.set(xlabel="−Fx (N)", ylabel="−Fy (N)", title=f"Fig. 16: brush model, λ ∈ [0, 100] %, Fz = {Fz:.0f} N")
+    for alpha, fx, fy, style in zip(alphas_deg, Fx, Fy, ENVELOPE_STYLES):
+        ax.plot(-fx, -fy, label=f"α = {alpha:g}°", **style)
+    ax.set(xlabel="−Fx (N), braking", ylabel="−Fy (N), cornering")
+    ax.set_title(
+        "where the curves meet the whole contact patch slides:\n"
+        "the force lies on the ellipse of the friction coefficients",
+        fontsize="small",
+    )
     ax.set_aspect("equal")
     ax.set_xlim(left=0.0)
     ax.set_ylim(bottom=0.0)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize="small")
+    ax.legend(title="λ from 0 to 100 %", fontsize="small", title_fontsize="small", loc="lower left")
+    fig.suptitle(f"Fig. 16: brush model, −Fy against −Fx\nFz = {Fz:.0f} N")
     return fig
 
 

@@ -15,6 +15,7 @@ force first grows when braking starts, the proposed models' hardly does.
 from typing import NamedTuple
 
 import _common
+import matplotlib.pyplot as plt
 import numpy as np
 
 from combined_slip import BASELINES
@@ -34,6 +35,8 @@ THIN_BASELINES = {
     "tmeasy": "TMeasy",
     "similarity": "Pacejka similarity",
 }
+# Pale, distinct colours: the earlier models stay identifiable without hiding the three drawn over them.
+THIN_COLORS = ("#9ecae1", "#a1d99b", "#fdae6b", "#bcbddc", "#fa9fb5", "#bdbdbd", "#d9c27a")
 
 
 class ModelCurves(NamedTuple):
@@ -90,33 +93,44 @@ def lateral_rise(curves):
 
 
 def plot_comparison(comparisons, Fz):
-    """Fig. 30: rows are the proposed models, columns the slip angles; −Fy against −Fx."""
+    """Fig. 30: rows are the proposed models, columns the slip angles; −Fy against −Fx.
+
+    The proposed model is the thick black line, COMBINATOR and Bakker '89 are
+    dotted and dash-dotted over it (the black shows through their gaps where
+    they agree), the other baselines thin pale lines behind; the legend sits
+    beside the axes, off the data.
+    """
     alphas = comparisons[0].alphas
-    fig, axes = _common.new_figure(len(comparisons), len(alphas))
+    fig, axes = _common.new_figure(len(comparisons), len(alphas), figsize=(11.0, 6.25))
     for row, comparison in zip(axes, comparisons):
         for i, (ax, alpha) in enumerate(zip(row, alphas)):
+            for n, key in enumerate(THIN_BASELINES):
+                curves = comparison.baselines[key]
+                ax.plot(-curves.Fx[i], -curves.Fy[i], color=THIN_COLORS[n], linewidth=0.9, zorder=1)
+            for key, (_, style) in MAIN_BASELINES.items():
+                curves = comparison.baselines[key]
+                color = "C3" if key == "combinator" else "C0"
+                ax.plot(-curves.Fx[i], -curves.Fy[i], style, color=color, linewidth=1.8, zorder=3)
             proposed = comparison.proposed
-            ax.plot(-proposed.Fx[i], -proposed.Fy[i], "k-", linewidth=2, label="proposed")
-            for key, (label, style) in MAIN_BASELINES.items():
-                curves = comparison.baselines[key]
-                ax.plot(
-                    -curves.Fx[i],
-                    -curves.Fy[i],
-                    style,
-                    color="C3" if key == "combinator" else "C0",
-                    linewidth=1.8,
-                    label=label,
-                )
-            for n, (key, label) in enumerate(THIN_BASELINES.items()):
-                curves = comparison.baselines[key]
-                ax.plot(-curves.Fx[i], -curves.Fy[i], "-", color=f"C{n + 2}", linewidth=0.8, label=label)
-            ax.set(xlabel="−Fx (N)", ylabel="−Fy (N)")
+            ax.plot(-proposed.Fx[i], -proposed.Fy[i], "k-", linewidth=3.0, zorder=2)
+            ax.set(xlabel="−Fx (N), braking", ylabel="−Fy (N), cornering")
             ax.set_title(f"{comparison.title}, α = {_common.degrees(alpha):g}°", fontsize="medium")
             ax.set_xlim(left=0.0)
             ax.set_ylim(bottom=0.0)
             ax.grid(True, alpha=0.3)
-    axes[0, -1].legend(fontsize="x-small", ncols=2)
-    fig.suptitle(f"Fig. 30: combined models, λ ∈ [0, 100] %, Fz = {Fz:.0f} N")
+    handles = [plt.Line2D([], [], color="k", linewidth=3.0, label="proposed (row title)")]
+    handles += [
+        plt.Line2D(
+            [], [], linestyle=style, color="C3" if key == "combinator" else "C0", linewidth=1.8, label=label
+        )
+        for key, (label, style) in MAIN_BASELINES.items()
+    ]
+    handles += [
+        plt.Line2D([], [], color=THIN_COLORS[n], linewidth=0.9, label=label)
+        for n, label in enumerate(THIN_BASELINES.values())
+    ]
+    fig.legend(handles=handles, loc="outside right center", fontsize="small")
+    fig.suptitle(f"Fig. 30: combined models, λ from 0 to 100 % along each curve, Fz = {Fz:.0f} N")
     return fig
 
 
