@@ -270,7 +270,7 @@ def parts_legend(fig, loc, reference=True, moment=False):
     handles = [plt.Line2D([], [], color="k", label=text, **style) for text, style in styles]
     if reference:
         handles.append(plt.Line2D([], [], label="pure-slip model", **REFERENCE))
-    fig.legend(handles=handles, loc=loc, fontsize="small", title=title, title_fontsize="small")
+    fig.legend(handles=handles, loc=loc, title=title)
 
 
 def new_figure(rows, columns, figsize=FIGURE_SIZE, **kwargs):
