@@ -32,6 +32,7 @@ SIGNALS = [
     "driver.steer",
     *(f"vehicle.{q}_{w}" for q in ("lambda", "alpha", "Fz") for w in WHEELS),
     *(f"tire_{w}.{q}" for q in ("Fx", "Fy") for w in WHEELS),
+    *(f"driver.drive_torque_{w}" for w in WHEELS),
 ]
 
 
@@ -81,8 +82,22 @@ def run(args, manoeuvre, variant):
     return masters.run_libcosim(args.ssp, stop_time, parameter_sets=sets, signals=SIGNALS)
 
 
-def plot_wheels(axes, trajectory, quantities):
-    """One panel per (signal prefix, per-wheel quantity, label, scale), a line per wheel."""
+WHEEL_NAMES = {"fl": "front left", "fr": "front right", "rl": "rear left", "rr": "rear right"}
+# The frames the vehicle figures are drawn in, said once on each figure.
+AXES_NOTE = (
+    "Path: ground axes, x along the start heading, y to the left (ISO 8855); "
+    "yaw rate and steer > 0 to the left. "
+    "Per wheel: the tire's axes of the report (SAE), x forward, y to the right:\n"
+    "λ > 0 braking, < 0 driving; α > 0 when the wheel moves to its right (a left turn); "
+    "Fx < 0 braking; Fy < 0 pushes the wheel to the left; Fz the load on it."
+)
+
+
+def plot_wheels(axes, trajectory, quantities, title):
+    """One panel per (signal prefix, per-wheel quantity, label, scale), a line per wheel.
+
+    The wheels' legend, titled ``title``, sits above the first panel, off the data.
+    """
     for ax, (prefix, quantity, label, scale) in zip(axes, quantities, strict=True):
         for wheel in WHEELS:
             name = f"vehicle.{quantity}_{wheel}" if prefix == "vehicle" else f"tire_{wheel}.{quantity}"
@@ -91,8 +106,16 @@ def plot_wheels(axes, trajectory, quantities):
                 scale * np.asarray(trajectory[name]),
                 color=WHEEL_COLOURS[wheel],
                 linewidth=1.0,
-                label=wheel,
+                label=WHEEL_NAMES[wheel],
             )
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-    axes[0].legend(loc="best", fontsize="small", ncol=4)
+    axes[0].legend(
+        loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, fontsize="small", title=title, frameon=False
+    )
+
+
+def finish_figure(figure, title):
+    """The figure's title and, under the axes, the note of the axes the quantities are in."""
+    figure.suptitle(title)
+    figure.supxlabel(AXES_NOTE, fontsize="small", x=0.01, ha="left")

@@ -14,12 +14,13 @@ per wheel the slip λ, slip angle α, Fx and Fy of the first variant.
 
 import numpy as np
 from _common import plt, save
-from _vehicle import VARIANT_LABELS, VARIANT_STYLES, parse_args, plot_wheels, run
+from _vehicle import VARIANT_LABELS, VARIANT_STYLES, finish_figure, parse_args, plot_wheels, run
 from make_docs_figures import DOCS_COLORS, DOCS_DPI
 
 RADIUS = 100.0  # m, the driver's circle (driver_turn_braking.ssv)
 BRAKE_START = 4.0  # s
 AFTER = 1.0  # s, the ISO 7975 reading time after the brake
+PATH_FROM = 3.0  # s, the start of the path drawn: a second of steady cornering before the brake
 
 
 def circle_deviation(trajectory):
@@ -63,14 +64,14 @@ def summary(runs, args):
 
 
 def plot(runs, args):
-    figure = plt.figure(figsize=(13.0, 8.5))
-    grid = figure.add_gridspec(4, 3)
+    figure = plt.figure(figsize=(13.0, 9.0), layout="constrained")
+    grid = figure.add_gridspec(4, 3, width_ratios=(1.5, 1.0, 1.0))
     path_ax = figure.add_subplot(grid[:, 0])
     yaw_ax = figure.add_subplot(grid[0, 1])
     deviation_ax, speed_ax, steer_ax = (figure.add_subplot(grid[i, 1], sharex=yaw_ax) for i in (1, 2, 3))
     wheel_axes = [figure.add_subplot(grid[i, 2], sharex=yaw_ax) for i in range(4)]
     travelled = max(float(np.max(np.arctan2(t["vehicle.x"], RADIUS - t["vehicle.y"]))) for t in runs.values())
-    angle = np.linspace(0.0, min(travelled + 0.2, 2.0 * np.pi), 200)
+    angle = np.linspace(0.0, min(travelled + 0.2, 2.0 * np.pi), 400)
     path_ax.plot(
         RADIUS * np.sin(angle),
         RADIUS * (1.0 - np.cos(angle)),
@@ -90,11 +91,12 @@ def plot(runs, args):
         deviation_ax.plot(trajectory.time, circle_deviation(trajectory), **style)
         speed_ax.plot(trajectory.time, 3.6 * trajectory["vehicle.vx"], **style)
         steer_ax.plot(trajectory.time, np.degrees(trajectory["driver.steer"]), **style)
+    zoom_on_braking(path_ax, runs.values())
     path_ax.set_xlabel("x (m)")
     path_ax.set_ylabel("y (m)")
     path_ax.set_aspect("equal")
-    path_ax.legend(loc="upper left", fontsize="small")
-    path_ax.set_title("trajectory (dots: brake applied)")
+    path_ax.set_title(f"path from {PATH_FROM:g} s (dots: brake applied at {BRAKE_START:g} s)")
+    path_ax.grid(True, alpha=0.3)
     for ax, label in (
         (yaw_ax, "yaw rate (deg/s)"),
         (deviation_ax, "inside the circle (m)"),
@@ -115,12 +117,21 @@ def plot(runs, args):
             ("tire", "Fx", "Fx (N)", 1.0),
             ("tire", "Fy", "Fy (N)", 1.0),
         ],
+        title=f"per wheel, {first}",
     )
-    wheel_axes[0].set_title(f"per wheel, {first}")
     wheel_axes[-1].set_xlabel("t (s)")
-    figure.suptitle(f"Braking in a turn (ISO 7975 style), {args.master}, tire {args.tire}")
-    figure.tight_layout()
+    path_ax.legend(loc="lower right", fontsize="small")  # the path runs from lower left to upper right
+    finish_figure(figure, f"Braking in a turn (ISO 7975 style), {args.master}, tire {args.tire}")
     return figure
+
+
+def zoom_on_braking(ax, trajectories, margin=4.0):
+    """Limit ``ax`` to the path from PATH_FROM on, where the variants part, with ``margin`` m around it."""
+    x, y = (
+        np.concatenate([t[f"vehicle.{q}"][t.time >= PATH_FROM] for t in trajectories]) for q in ("x", "y")
+    )
+    ax.set_xlim(x.min() - margin, x.max() + margin)
+    ax.set_ylim(y.min() - margin, y.max() + margin)
 
 
 def main(argv=None):

@@ -36,3 +36,14 @@ def test_the_lane_change_writes_its_figure(vehicle_ssp, tmp_path, capsys):
     x = np.linspace(0.0, 100.0, 1001)
     path = vehicle_lane_change.lane_path(x, 25.0)
     assert path[0] == 0.0 and abs(path[-1] - 3.5) < 1e-12 and np.all(np.diff(path) >= 0.0)
+
+
+def test_the_lane_change_names_the_wheel_that_spins_and_why(vehicle_ssp):
+    args = vehicle_lane_change.parse_args("", "x", ["--ssp", str(vehicle_ssp), "--variants", "default"])
+    limit = vehicle_lane_change.run(args, "lane_change_limit", "default")
+    ((wheel, time, load, torque),) = vehicle_lane_change.spinning_wheels(limit)
+    # The lightly loaded front wheel under the speed holder's full drive torque: it spins, it is not braked.
+    assert wheel == "fr" and 2.0 < time < 3.0
+    assert load < 0.25 * limit["vehicle.Fz_fr"][0] and torque == 800.0  # max_drive_torque
+    assert np.all(limit["vehicle.lambda_fr"][limit.time >= time] <= -0.99)  # held at the output's limit
+    assert vehicle_lane_change.spinning_wheels(vehicle_lane_change.run(args, "lane_change", "default")) == []
