@@ -66,36 +66,64 @@ def compute_sweep(fmu, client=None):
 
 
 def plot(table):
+    """Stopping distances and the turn of the path against ρ, a line per sliding variant.
+
+    The table's ``lateral_offset`` is in the tire's report axes, y to the right,
+    so a car bent into the 4° turn (α > 0: a left turn) has a negative offset;
+    the figure plots its opposite, the distance the path is bent to the left.
+    """
     panels = [
+        ("ABS, straight", "stopping_distance", 1.0, "stopping distance (m)", "ABS, straight"),
         (
-            "ABS, straight",
+            "ABS, 4° turn",
             "stopping_distance",
+            1.0,
             "stopping distance (m)",
-            "ABS, straight (pairs of variants coincide)",
+            "4° turn: ABS, and locked (dashed)",
         ),
-        ("ABS, 4° turn", "stopping_distance", "stopping distance (m)", "4° turn: ABS, and locked (dashed)"),
         (
             "ABS, 4° turn",
             "lateral_offset",
-            "lateral offset of the path (m)",
-            "4° turn: how far the car turns",
+            -1.0,
+            "path bent into the turn, to the left (m)",
+            "4° turn: how far the braking car still turns",
         ),
     ]
-    figure, axes = plt.subplots(1, 3, figsize=(14, 4.6))
-    for ax, (manoeuvre, column, label, title) in zip(axes, panels, strict=True):
+    figure, axes = plt.subplots(1, 3, figsize=(14, 5.2), layout="constrained")
+    for ax, (manoeuvre, column, sign, label, title) in zip(axes, panels, strict=True):
         for sliding in VARIANTS:
             rows = table[(table["manoeuvre"] == manoeuvre) & (table["sliding"] == sliding)]
-            (line,) = ax.plot(rows["rho_x"], rows[column], "o-", label=f"{sliding} ({VARIANTS[sliding]})")
+            (line,) = ax.plot(
+                rows["rho_x"], sign * rows[column], "o-", label=f"{sliding} ({VARIANTS[sliding]})"
+            )
             if manoeuvre == "ABS, 4° turn":
                 locked = table[(table["manoeuvre"] == "locked, 4° turn") & (table["sliding"] == sliding)]
-                ax.plot(locked["rho_x"], locked[column], "x--", color=line.get_color())
+                ax.plot(locked["rho_x"], sign * locked[column], "x--", color=line.get_color())
         ax.set_title(title)
-        ax.set_xlabel("ρ = ρx = ρy")
+        ax.set_xlabel("ρ = ρx = ρy, adhesive over sliding friction")
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-    axes[0].legend(title="sliding (friction)", fontsize=8)
+    axes[0].annotate(
+        "in a straight line region = deformation\n"
+        "and velocity = velocity_component:\neach pair draws one line",
+        xy=(0.03, 0.97),
+        xycoords="axes fraction",
+        va="top",
+        fontsize="small",
+    )
+    figure.legend(
+        *axes[0].get_legend_handles_labels(),
+        title="sliding (friction)",
+        loc="outside right center",
+        fontsize=8,
+    )
     figure.suptitle("Quarter-car stops from 25 m/s through the native FMU, swept on Dask")
-    figure.tight_layout()
+    figure.supxlabel(
+        "The quarter car runs straight; its path in the turn is that of a point mass bent by the tire's "
+        "force across the travel, Fy cos α − Fx sin α.\nThe table's lateral_offset is in the report's axes "
+        "(y to the right), so it is negative for this left turn; plotted here as the distance to the left.",
+        fontsize="small",
+    )
     return figure
 
 
