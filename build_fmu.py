@@ -4,8 +4,9 @@
     python build_fmu.py --python   # only dist/CombinedSlipTire.fmu (pythonfmu)
     python build_fmu.py --native   # only dist/CombinedSlipTireNative.fmu (C, gcc)
     python build_fmu.py --native3  # only dist/CombinedSlipTireNative3.fmu (C, gcc, FMI 3.0)
-    python build_fmu.py --update-description   # rewrite the checked-in descriptions, the README's tables and
-                                               # the native variable table fmu_src/native/fmi/variables.{h,c}
+    python build_fmu.py --update-description   # rewrite the checked-in descriptions, docs/interface.md's
+                                               # tables and the native variable table
+                                               # fmu_src/native/fmi/variables.{h,c}
 
 An installed package builds the same FMUs with ``combined-slip-build-fmu --dist FOLDER``.
 """

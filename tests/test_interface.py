@@ -80,11 +80,11 @@ def test_terminal_groups_the_slip_inputs_and_force_outputs():
     assert causalities == ["input"] * 4 + ["output"] * 3
 
 
-def test_readme_tables_are_the_generated_ones():
-    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+def test_the_interface_page_tables_are_the_generated_ones():
+    text = (Path(__file__).resolve().parents[1] / "docs" / "interface.md").read_text(encoding="utf-8")
     start = text.index(build_fmu.TABLE_START)
     end = text.index(build_fmu.TABLE_END) + len(build_fmu.TABLE_END)
-    assert text[start:end] == build_fmu.readme_tables()
+    assert text[start:end] == build_fmu.interface_tables()
 
 
 def test_variables_are_unique_and_starts_lie_in_their_ranges():

@@ -281,7 +281,7 @@ def direct_evaluation(parameters):
 def test_a_library_grid_written_chunk_by_chunk_equals_the_numpy_model(tmp_path, on_cluster, request):
     client = request.getfixturevalue("client") if on_cluster else None
     write_grid(tmp_path / "grid.zarr", AXES, PARAMETERS, CHUNKS, client=client)
-    group = zarr.open_group(str(tmp_path / "grid.zarr"), mode="r")
+    group = zarr.open_group(str(tmp_path / "examples" / "output" / "grid.zarr"), mode="r")
     expected = direct_evaluation(PARAMETERS)
     shape = tuple(axis.size for axis in AXES.values())
     for name in ("Fx", "Fy", "Mz"):
@@ -339,7 +339,7 @@ def test_the_command_line_runs_the_example_config_on_a_scheduler(native_fmu, cli
     assert "13 cases, 1 failed" in printed and "case 12 failed" in printed
     assert len(list((tmp_path / "trajectories").glob("case-*.parquet"))) == 12
     assert set(read_trajectories(tmp_path / "trajectories")["case"]) == set(range(12))
-    group = zarr.open_group(str(tmp_path / "grid.zarr"), mode="r")
+    group = zarr.open_group(str(tmp_path / "examples" / "output" / "grid.zarr"), mode="r")
     assert group["Fx"].shape == (81, 31, 3, 2) and np.all(np.isfinite(group["Mz"][...]))
 
 
@@ -424,8 +424,8 @@ def test_the_example_answers_its_question(native_fmu, tmp_path, monkeypatch):
     assert (abs_offset > 5.0 * locked_offset).all()  # the ABS keeps the car turning, the locked wheel ploughs
 
 
-def test_the_readme_sweep_snippet_runs(native_fmu, client, tmp_path, monkeypatch):
-    text = (ROOT / "README.md").read_text(encoding="utf-8")
+def test_the_docs_sweep_snippet_runs(native_fmu, client, tmp_path, monkeypatch):
+    text = (ROOT / "docs" / "sweep.md").read_text(encoding="utf-8")
     (block,) = [
         block for block in re.findall(r"```python\n(.*?)```", text, flags=re.S) if "run_cases(" in block
     ]
@@ -435,11 +435,11 @@ def test_the_readme_sweep_snippet_runs(native_fmu, client, tmp_path, monkeypatch
     block = block.replace('"dist/CombinedSlipTireNative.fmu"', repr(str(native_fmu)))
     monkeypatch.chdir(tmp_path)
     namespace = {"__name__": "__main__"}
-    exec(compile(block, "README.md", "exec"), namespace)
+    exec(compile(block, "docs/sweep.md", "exec"), namespace)
     table = namespace["table"]
     assert len(table) == 6 and table["error"].isna().all() and table["stopping_distance"].nunique() == 6
     # The path was relative: the workers, whose working directory is another, wrote every block here too.
-    group = zarr.open_group(str(tmp_path / "grid.zarr"), mode="r")
+    group = zarr.open_group(str(tmp_path / "examples" / "output" / "grid.zarr"), mode="r")
     axes = namespace["axes"]
     expected = grid_arrays(axes, {"sliding": "velocity"}, (101, 16, 3, 2))["Fy"].compute()
     np.testing.assert_array_equal(group["Fy"][...], expected)
