@@ -67,7 +67,7 @@ def parse_args(description, name, argv=None, docs=False):
         "--format", choices=FORMATS, default="png", help="file format of the figures (default: png)"
     )
     if docs:
-        parser.add_argument("--docs", action="store_true", help="write the small PNG of the README's docs/")
+        parser.add_argument("--docs", action="store_true", help="write the small PNG of docs/vehicle.md")
     args = parser.parse_args(argv)
     if not args.ssp.is_file():
         parser.error(f"{args.ssp}: no such file; build it with `python build_fmu.py && python build_ssp.py`")

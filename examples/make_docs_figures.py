@@ -1,4 +1,4 @@
-"""Regenerate the small README images in docs/ from the figure scripts.
+"""Regenerate the small images of the README and docs/library.md from the figure scripts.
 
 Each image is 800×500 px (dpi 80) and drawn by the plotting functions of the
 figure scripts with the default pure-slip model, or the one the common
@@ -23,7 +23,7 @@ COMBINED_ALPHAS_DEG = (2.0, 5.0, 10.0)  # three columns stay legible at 800×500
 
 
 def docs_figures(args, pure):
-    """(name, figure) pairs of the README images, drawn by the scripts' compute_/plot_ functions."""
+    """(name, figure) pairs of the docs images, drawn by the scripts' compute_/plot_ functions."""
     Fz = args.Fz
     proposed = _common.combined_model(args, pure)
     uncorrected = _common.combined_model(args, pure, driving_correction=False)
@@ -49,7 +49,7 @@ def docs_figures(args, pure):
 
 
 def main(argv=None):
-    """Write the README images into docs/ (or --out); returns the paths written."""
+    """Write the docs images into docs/ (or --out); returns the paths written."""
     parser = _common.build_parser(__file__, __doc__.splitlines()[0])
     parser.set_defaults(out=DOCS_DIR)
     args = _common.validate_args(parser, parser.parse_args(argv))

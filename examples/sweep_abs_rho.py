@@ -25,7 +25,7 @@ from combined_slip.sweep.__main__ import dask_client
 
 DIST = EXAMPLES_DIR.parent / "dist"
 RHO = (0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0)
-VARIANTS = {  # sliding -> the friction law it is defined for (README: "Choosing the variant and ρ")
+VARIANTS = {  # sliding -> the friction law it is defined for (docs/library.md: "Choosing the variant and ρ")
     "region": "collinear",
     "velocity": "collinear",
     "deformation": "projection",

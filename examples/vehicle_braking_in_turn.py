@@ -1,7 +1,7 @@
 """Braking in a turn (after ISO 7975): the vehicle SSP in libcosim or fmpy, one run per tire variant.
 
     python examples/vehicle_braking_in_turn.py [--master fmpy] [--tire mf_185_80R14] [--out DIR]
-    python examples/vehicle_braking_in_turn.py --out docs --docs   # the README's image
+    python examples/vehicle_braking_in_turn.py --out docs --docs   # the image of docs/vehicle.md
 
 The driver follows a 100 m circle at 80 km/h (lateral acceleration about
 4.9 m/s²), then at t0 = 4 s holds the steering wheel and brakes with a
@@ -138,7 +138,7 @@ def main(argv=None):
     args = parse_args(__doc__, "vehicle_braking_in_turn", argv, docs=True)
     runs = compute_runs(args)
     print(summary(runs, args))
-    # The README's copy is a small palette PNG, like the other docs/ images.
+    # The docs copy is a small palette PNG, like the other docs/ images.
     size = {"dpi": DOCS_DPI, "colors": DOCS_COLORS} if args.docs else {"file_format": args.format}
     return [save(plot(runs, args), args.out, "vehicle_braking_in_turn", **size)]
 
