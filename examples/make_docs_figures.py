@@ -18,7 +18,7 @@ import fig30_comparison
 
 DOCS_DIR = _common.EXAMPLES_DIR.parent / "docs"
 DOCS_DPI = 80
-DOCS_COLORS = 48  # palette size: keeps each image well under 60 KB
+DOCS_COLORS = 256  # a full palette: the pale baseline colours of Fig. 30 stay apart; each image under 60 KB
 COMBINED_ALPHAS_DEG = (2.0, 5.0, 10.0)  # three columns stay legible at 800×500
 
 
