@@ -281,7 +281,7 @@ def direct_evaluation(parameters):
 def test_a_library_grid_written_chunk_by_chunk_equals_the_numpy_model(tmp_path, on_cluster, request):
     client = request.getfixturevalue("client") if on_cluster else None
     write_grid(tmp_path / "grid.zarr", AXES, PARAMETERS, CHUNKS, client=client)
-    group = zarr.open_group(str(tmp_path / "examples" / "output" / "grid.zarr"), mode="r")
+    group = zarr.open_group(str(tmp_path / "grid.zarr"), mode="r")
     expected = direct_evaluation(PARAMETERS)
     shape = tuple(axis.size for axis in AXES.values())
     for name in ("Fx", "Fy", "Mz"):
@@ -339,7 +339,7 @@ def test_the_command_line_runs_the_example_config_on_a_scheduler(native_fmu, cli
     assert "13 cases, 1 failed" in printed and "case 12 failed" in printed
     assert len(list((tmp_path / "trajectories").glob("case-*.parquet"))) == 12
     assert set(read_trajectories(tmp_path / "trajectories")["case"]) == set(range(12))
-    group = zarr.open_group(str(tmp_path / "examples" / "output" / "grid.zarr"), mode="r")
+    group = zarr.open_group(str(tmp_path / "grid.zarr"), mode="r")
     assert group["Fx"].shape == (81, 31, 3, 2) and np.all(np.isfinite(group["Mz"][...]))
 
 
