@@ -84,7 +84,9 @@ def plot(runs, args):
         if manoeuvre == "lane_change_limit":
             deviation_ax.plot(trajectory.time, deviation(trajectory, manoeuvre), **style)
             yaw_ax.plot(trajectory.time, np.degrees(trajectory["vehicle.yaw_rate"]), **style)
-    path_axes[0].legend(loc="lower right", fontsize="small")  # the car is in its new lane there
+    # Headroom above the moderate run's path, which never leaves [0, 3.7] m, holds the legend off it.
+    path_axes[0].set_ylim(-0.5, 2.5 * DRIVER.by_name["lane_offset"].start)
+    path_axes[0].legend(loc="upper left", fontsize="small")
     deviation_ax.set_ylabel("y − target path (m)")
     deviation_ax.set_title(f"{RUNS['lane_change_limit']}")
     yaw_ax.set_ylabel("yaw rate (deg/s)")
