@@ -110,7 +110,11 @@ def build_parser(script, description):
             metavar="B,C,D,E",
             help=f"Magic Formula coefficients of {what}, D per unit load",
         )
-    parser.add_argument("--Fz", type=float, default=DEFAULT_LOAD, help="normal load in N (default: 4000)")
+    parser.add_argument(
+        "--Fz",
+        type=float,
+        help=f"normal load in N (default: the --tir file's FNOMIN, else {DEFAULT_LOAD:g})",
+    )
     parser.add_argument(
         "--v0", type=positive_float, help="speed of the pure-slip curves in m/s (default: the model's)"
     )
@@ -130,10 +134,11 @@ def validate_args(parser, args):
 
     Checks that the .tir and Magic Formula options are exclusive, that Fz > 0
     and that the .tir file loads, so that no bad option ends in a traceback.
+    Without --Fz the load is the .tir file's rated load FNOMIN, else DEFAULT_LOAD.
     """
     if args.tir is not None and any(getattr(args, f"mf_{c}") is not None for c in "xyz"):
         parser.error("--tir and --mf-x/--mf-y/--mf-z are exclusive")
-    if not args.Fz > 0.0:
+    if args.Fz is not None and not args.Fz > 0.0:
         parser.error(f"--Fz must be > 0, got {args.Fz}")
     if args.tir is not None:
         try:
@@ -141,10 +146,14 @@ def validate_args(parser, args):
         except TirError as error:
             parser.error(f"--tir: {error}")
         args.tire_name = args.tir.name
+        if args.Fz is None:
+            args.Fz = args.pure_slip.tir.coefficient("FNOMIN")
     else:
         channels = {c: getattr(args, f"mf_{c}") for c in "xyz" if getattr(args, f"mf_{c}") is not None}
         args.pure_slip = MagicFormulaTire(**channels)
         args.tire_name = "Magic Formula (--mf-*)" if channels else "default Magic Formula"
+    if args.Fz is None:
+        args.Fz = DEFAULT_LOAD
     return args
 
 
@@ -219,8 +228,8 @@ def plot_sweep(sweep, title):
         for ax in column:
             ax.grid(True, alpha=0.3)
     label_parts_rows(axes[:, 0])
-    parts_legend(axes[0, -1], reference=sweep.reference is not None)
-    parts_legend(axes[2, -1], reference=False, moment=True)
+    parts_legend(fig, "outside right upper", reference=sweep.reference is not None)
+    parts_legend(fig, "outside right lower", reference=False, moment=True)
     fig.suptitle(title)
     return fig
 
@@ -254,16 +263,22 @@ def label_parts_rows(axes):
         ax.set_ylabel(text)
 
 
-def parts_legend(ax, reference=True, moment=False):
-    """Legend of the line styles of :func:`plot_parts` (forces, or the moment)."""
+def parts_legend(fig, loc, reference=True, moment=False):
+    """Legend of the line styles of :func:`plot_parts` (forces, or the moment), beside the axes at ``loc``.
+
+    Outside the axes, so that it covers no curve; the primes of M′z and M″z
+    are set in mathtext, where they are legible at legend size.
+    """
     if moment:
-        styles = [("Mz", TOTAL), ("M′z", SLIDING), ("M″z", ADHESION)]
+        styles = [("$M_z$", TOTAL), ("$M'_z$, lateral force", SLIDING), ("$M''_z$, deformation", ADHESION)]
+        title = "moment"
     else:
         styles = [("total", TOTAL), ("adhesion", ADHESION), ("sliding", SLIDING)]
+        title = "forces"
     handles = [plt.Line2D([], [], color="k", label=text, **style) for text, style in styles]
     if reference:
         handles.append(plt.Line2D([], [], label="pure-slip model", **REFERENCE))
-    ax.legend(handles=handles, fontsize="small")
+    fig.legend(handles=handles, loc=loc, title=title)
 
 
 def new_figure(rows, columns, figsize=FIGURE_SIZE, **kwargs):

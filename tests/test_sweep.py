@@ -427,8 +427,8 @@ def test_the_example_answers_its_question(native_fmu, tmp_path, monkeypatch):
     assert (abs_offset > 5.0 * locked_offset).all()  # the ABS keeps the car turning, the locked wheel ploughs
 
 
-def test_the_readme_sweep_snippet_runs(native_fmu, client, tmp_path, monkeypatch):
-    text = (ROOT / "README.md").read_text(encoding="utf-8")
+def test_the_docs_sweep_snippet_runs(native_fmu, client, tmp_path, monkeypatch):
+    text = (ROOT / "docs" / "sweep.md").read_text(encoding="utf-8")
     (block,) = [
         block for block in re.findall(r"```python\n(.*?)```", text, flags=re.S) if "run_cases(" in block
     ]
@@ -438,11 +438,11 @@ def test_the_readme_sweep_snippet_runs(native_fmu, client, tmp_path, monkeypatch
     block = block.replace('"dist/CombinedSlipTireNative.fmu"', repr(str(native_fmu)))
     monkeypatch.chdir(tmp_path)
     namespace = {"__name__": "__main__"}
-    exec(compile(block, "README.md", "exec"), namespace)
+    exec(compile(block, "docs/sweep.md", "exec"), namespace)
     table = namespace["table"]
     assert len(table) == 6 and table["error"].isna().all() and table["stopping_distance"].nunique() == 6
     # The path was relative: the workers, whose working directory is another, wrote every block here too.
-    group = zarr.open_group(str(tmp_path / "grid.zarr"), mode="r")
+    group = zarr.open_group(str(tmp_path / "examples" / "output" / "grid.zarr"), mode="r")
     axes = namespace["axes"]
     expected = grid_arrays(axes, {"sliding": "velocity"}, (101, 16, 3, 2))["Fy"].compute()
     np.testing.assert_array_equal(group["Fy"][...], expected)
