@@ -400,3 +400,67 @@ def test_many_rejected_calls_leave_the_instance_usable(fmu_path):
     """pythonfmu 0.7.0 released references of the instance and its log queue on every exception."""
     code, output = run_python(REJECTIONS.format(fmu=str(fmu_path)))
     assert code == 0 and "AFTER (" in output, output
+
+
+def pe_exports(binary):
+    """{name: file offset} of the functions a PE32+ DLL exports, read from its export directory."""
+    header = struct.unpack_from("<I", binary, 0x3C)[0]
+    sections, optional_size = struct.unpack_from("<H12xH", binary, header + 6)
+    optional = header + 24
+    export_rva = struct.unpack_from("<I", binary, optional + 112)[0]
+    table = [
+        struct.unpack_from("<8xIIII", binary, optional + optional_size + 40 * k) for k in range(sections)
+    ]
+
+    def offset(rva):
+        return next(raw + rva - start for size, start, _, raw in table if start <= rva < start + size)
+
+    names, functions, names_at, ordinals_at = struct.unpack_from("<24xIIII", binary, offset(export_rva))
+    exports = {}
+    for k in range(names):
+        name_at = offset(struct.unpack_from("<I", binary, offset(names_at) + 4 * k)[0])
+        name = binary[name_at : binary.index(b"\0", name_at)].decode()
+        ordinal = struct.unpack_from("<H", binary, offset(ordinals_at) + 2 * k)[0]
+        exports[name] = offset(struct.unpack_from("<I", binary, offset(functions) + 4 * ordinal)[0])
+    return exports
+
+
+# The FMI functions of pythonfmu 0.7.0's wrapper that call the slave inside a fatal-error handler.
+HANDLED_FUNCTIONS = (
+    *("SetupExperiment", "EnterInitializationMode", "ExitInitializationMode", "Terminate", "Reset"),
+    *("DoStep", "GetFMUstate", "SetFMUstate", "FreeFMUstate"),
+    *("SerializedFMUstateSize", "SerializeFMUstate", "DeSerializeFMUstate"),
+    *(f"{verb}{kind}" for verb in ("Get", "Set") for kind in ("Real", "Integer", "Boolean", "String")),
+)
+
+
+@pytest.mark.parametrize("fmu_kind", ["python"], indirect=True)
+def test_the_win64_wrapper_returns_fmi2error_for_a_slave_exception(fmu_path, fmu_kind):
+    """Issue 22 item 4: the win64 DLL was shipped unpatched, so a slave exception there was fmi2Fatal.
+
+    No Windows Python runs here, so the patch is checked statically: against
+    pythonfmu's own DLL exactly the status immediates of the fatal handlers
+    changed, 4 to 3: one return site inside each of the 20 FMI functions that
+    call the slave, and the 3 (folded) catch funclets that log with status 4.
+    """
+    import zipfile
+
+    import pythonfmu
+
+    wrapper = Path(pythonfmu.__file__).parent / "resources" / "binaries" / "win64" / "pythonfmu-export.dll"
+    original = wrapper.read_bytes()
+    with zipfile.ZipFile(fmu_path) as archive:
+        shipped = archive.read("binaries/win64/CombinedSlipTire.dll")
+    assert len(shipped) == len(original)
+    changed = [k for k in range(len(original)) if original[k] != shipped[k]]
+    assert all(original[k] == 4 and shipped[k] == 3 for k in changed)
+    returns = [k for k in changed if original[k - 1] == 0xB8]  # mov $imm32, %eax
+    logs = [k for k in changed if original[k - 1] == 0xBA]  # mov $imm32, %edx
+    assert len(returns) == 20 and len(logs) == 3 and len(changed) == 23
+    exports = pe_exports(original)
+    starts = sorted(exports.values())
+    holders = set()
+    for site in returns:
+        start = max(s for s in starts if s < site)
+        holders.update(name for name, at in exports.items() if at == start)
+    assert holders == {f"fmi2{name}" for name in HANDLED_FUNCTIONS}

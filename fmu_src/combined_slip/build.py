@@ -46,10 +46,36 @@ TABLE_START, TABLE_END = (
 )
 DIST = Path("dist")
 PYTHON_IDENTIFIER = interface.MODEL_NAME
-PYTHONFMU_LINUX64_SHA256 = "4be156a552c16f30eb4395805c59855d8d4086056d0f165442565f6c5fbac0c9"
-FATAL_LOG_STATUS = bytes.fromhex("be040000004889efe8")  # mov $4, %esi; mov %rbp, %rdi; call log
-FATAL_RETURN_STATUS = bytes.fromhex("b804000000e9")  # mov $4, %eax; jmp back
-FATAL_HANDLERS = 20
+FATAL_HANDLERS = 20  # FMI functions whose fatal-error handler the wrapper's binaries have
+# Per platform of pythonfmu 0.7.0's wrapper: its SHA-256, where it goes in the FMU, and the byte patterns
+# whose status immediate (byte 1) is 4, fmi2Fatal, with how many times each occurs.
+WRAPPERS = {
+    "linux64": (
+        "4be156a552c16f30eb4395805c59855d8d4086056d0f165442565f6c5fbac0c9",
+        "linux64/libpythonfmu-export.so",
+        f"binaries/linux64/{interface.MODEL_NAME}.so",
+        (
+            (
+                rb"\xbe\x04\x00\x00\x00\x48\x89\xef\xe8",
+                FATAL_HANDLERS,
+            ),  # mov $4, %esi; mov %rbp, %rdi; call log
+            (rb"\xb8\x04\x00\x00\x00\xe9", FATAL_HANDLERS),  # mov $4, %eax; jmp back
+        ),
+    ),
+    # MSVC with FH4 exception handling: identical catch funclets are folded, so the 20 handlers log
+    # through 3 funclets (mov $4, %edx; mov %rdi, %rcx; call log). fmi2Instantiate's own funclet (its
+    # logger in 0x30(%rbp)) returns no status and stays. Each function then returns from its own
+    # continuation, mov $4, %eax followed by the stack-cookie check (or a jump to it).
+    "win64": (
+        "24de3fd7a3a18eae5e9106f42924a146eeed7ae7234a6d34f6f5fdae62e65a6e",
+        "win64/pythonfmu-export.dll",
+        f"binaries/win64/{interface.MODEL_NAME}.dll",
+        (
+            (rb"\xba\x04\x00\x00\x00\x48\x8b\xcf\xe8", 3),
+            (rb"\xb8\x04\x00\x00\x00(?:\x48\x8b[\x4c\x8c]\x24|\xeb\x05)", FATAL_HANDLERS),
+        ),
+    ),
+}
 # pythonfmu 0.7.0 runs this module's source again for every instance and then releases one reference
 # to the module's namespace it never took; the slave module takes that reference each time.
 SLAVE_MODULE = '''"""The slave class of {name}.fmu, from its private package."""
@@ -138,23 +164,26 @@ def private_names():
     return f"combined_slip_{suffix}", f"{PYTHON_IDENTIFIER}_{suffix}"
 
 
-def patched_wrapper(binary):
-    """pythonfmu 0.7.0's linux64 wrapper with a Python exception returning fmi2Error, not fmi2Fatal.
+def patched_wrapper(binary, platform="linux64"):
+    """pythonfmu 0.7.0's wrapper for ``platform`` with a Python exception returning fmi2Error, not fmi2Fatal.
 
     Each FMI function of the wrapper catches its slave's exception as a fatal
-    error, logs it with status 4 (``mov $4, %esi``) and returns 4 (``mov $4,
-    %eax``), although the Python slave is intact and the instance usable. Both
-    immediates become 3 (fmi2Error) in the 20 handlers. Only the known binary
-    is patched; any other fails the build.
+    error, logs it with status 4 and returns 4, although the Python slave is
+    intact and the instance usable. Both immediates become 3 (fmi2Error) in
+    the 20 handlers, at the byte patterns of :data:`WRAPPERS`. Only the known
+    binaries are patched; any other fails the build.
     """
-    if hashlib.sha256(binary).hexdigest() != PYTHONFMU_LINUX64_SHA256:
-        raise SystemExit("pythonfmu's linux64 wrapper is not the 0.7.0 one build_fmu.py knows how to patch")
+    digest, _, _, patterns = WRAPPERS[platform]
+    if hashlib.sha256(binary).hexdigest() != digest:
+        raise SystemExit(
+            f"pythonfmu's {platform} wrapper is not the 0.7.0 one build_fmu.py knows how to patch"
+        )
     patched = bytearray(binary)
-    for pattern in (FATAL_LOG_STATUS, FATAL_RETURN_STATUS):
-        sites = [match.start() for match in re.finditer(re.escape(pattern), binary)]
-        if len(sites) != FATAL_HANDLERS:
+    for pattern, count in patterns:
+        sites = [match.start() for match in re.finditer(pattern, binary)]
+        if len(sites) != count:
             raise SystemExit(
-                f"expected {FATAL_HANDLERS} fatal-error handlers in pythonfmu's wrapper, got {len(sites)}"
+                f"expected {count} fatal-error sites in pythonfmu's {platform} wrapper, got {len(sites)}"
             )
         for site in sites:
             patched[site + 1] = 3
@@ -178,11 +207,8 @@ def build_python(dist=DIST):
     fmu = dist / f"{PYTHON_IDENTIFIER}.fmu"
     with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
         archive.writestr("modelDescription.xml", description)
-        archive.writestr(
-            f"binaries/linux64/{PYTHON_IDENTIFIER}.so",
-            patched_wrapper((wrapper / "linux64" / "libpythonfmu-export.so").read_bytes()),
-        )
-        archive.write(wrapper / "win64" / "pythonfmu-export.dll", f"binaries/win64/{PYTHON_IDENTIFIER}.dll")
+        for platform, (_, source, target, _) in WRAPPERS.items():
+            archive.writestr(target, patched_wrapper((wrapper / source).read_bytes(), platform))
         slave_source = SLAVE_MODULE.format(package=private, name=PYTHON_IDENTIFIER)
         archive.writestr(f"resources/{slave_module}.py", slave_source)
         archive.writestr("resources/slavemodule.txt", slave_module)
