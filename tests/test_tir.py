@@ -898,3 +898,64 @@ def test_mf_combined_needs_combined_coefficients(tmp_path):
     del lines[line_index(lines, "RCY1")]
     with pytest.raises(ValueError, match=r"\(RCY1 missing\)"):
         MagicFormulaCombined(write_lines(tmp_path / "no_rcy1.tir", lines))
+
+
+# Issue 26 item 2: files both readers accepted whose coefficients overflow the curves, so that the
+# library returned NaN: (file, key, value, message, a value of the same sign that is accepted, a point
+# (λ, α, v, Fz) where CombinedSlip gave NaN).
+OVERFLOWING = {
+    "mf61-PKY1": (
+        MF61,
+        "PKY1",
+        "-1e300",
+        "PKY1: must be at most 1e+15 in magnitude",
+        "-1e9",
+        (1.0, 0.5, 0.0, 6000.0),
+    ),
+    "sedan-QDZ7": (
+        SEDAN,
+        "QDZ7",
+        "1e308",
+        "QDZ7: must be at most 1e+15 in magnitude",
+        "1e9",
+        (0.05, 0.02, 15.0, 3000.0),
+    ),
+    # Within the coefficient bound: exp(PKX3·dfz) overflows at FZMAX (dfz = 1.5) ...
+    "mf61-PKX3": (MF61, "PKX3", "1000", "-: coefficients too large", "10", (0.1, 0.05, 10.0, 9000.0)),
+    # ... and the residual torque exceeds the curve bound.
+    "sedan-QDZ7-bound": (
+        SEDAN,
+        "QDZ7",
+        "1e15",
+        "-: coefficients too large",
+        "1e9",
+        (0.05, 0.02, 15.0, 3000.0),
+    ),
+}
+
+
+def write_overflowing(directory, name, accepted=False):
+    """A copy of a shipped file with one overflowing (or accepted) value, and the error read_tir raises."""
+    source, key, text, what, accepted_text, _ = OVERFLOWING[name]
+    lines = replace_value(source_lines(source), key, accepted_text if accepted else text)
+    path = write_lines(Path(directory) / f"{name}.tir", lines)
+    line = line_index(lines, key) + 1 if what.startswith(key) else 0
+    return path, f"{path}: line {line}: {what}"
+
+
+@pytest.mark.parametrize("name", sorted(OVERFLOWING))
+def test_coefficients_that_overflow_the_curves_are_refused(tmp_path, name):
+    path, message = write_overflowing(tmp_path, name)
+    with pytest.raises(TirError) as refused:
+        read_tir(path)
+    assert str(refused.value).startswith(message)
+    with pytest.raises(TirError, match=re.escape(message)):
+        TirTire(path)
+
+
+@pytest.mark.parametrize("name", sorted(OVERFLOWING))
+def test_below_the_refusal_the_model_gives_finite_forces(tmp_path, name):
+    """The accepted side of each refusal evaluates to finite forces where the overflowing file gave NaN."""
+    path, _ = write_overflowing(tmp_path, name, accepted=True)
+    result = CombinedSlip(TirTire(path)).evaluate(*OVERFLOWING[name][-1])
+    assert all(np.isfinite(part) for part in result), result

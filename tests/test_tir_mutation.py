@@ -48,6 +48,11 @@ TOKENS = [
     b"0x10",
     b"1e400",
     b"-1e-400",
+    b"1e300",  # finite, but overflows the curves (issue 26 item 2) or the coefficient bound
+    b"-1e300",
+    b"1e16",
+    b"-1e15",
+    b"1000",
     b"0",
     b"-3",
     b"meter",

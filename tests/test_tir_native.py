@@ -18,6 +18,7 @@ from test_tir import (
     FILES,
     MALFORMED_CASES,
     MF61,
+    OVERFLOWING,
     PAC2002,
     SCALED,
     UNIT_VARIANTS,
@@ -27,6 +28,7 @@ from test_tir import (
     source_lines,
     write_lines,
     write_malformed,
+    write_overflowing,
     write_syntax_variants,
     write_unit_variant,
 )
@@ -162,6 +164,19 @@ def test_malformed_file_same_message(tir_check, tmp_path, case):
     status, native_warnings = load_one(tir_check, path)
     assert status == f"ERROR {expected}"
     assert native_warnings == []
+
+
+@pytest.mark.parametrize("name", sorted(OVERFLOWING))
+def test_overflowing_coefficients_same_message(tir_check, tmp_path, name):
+    """Issue 26 item 2: both readers accepted them; both refuse them now, with the same words."""
+    path, expected = write_overflowing(tmp_path, name)
+    with pytest.raises(TirError) as error:
+        read_tir(path)
+    assert str(error.value).startswith(expected)
+    assert load_one(tir_check, path) == (f"ERROR {error.value}", [])
+    (tmp_path / "accepted").mkdir()
+    accepted, _ = write_overflowing(tmp_path / "accepted", name, accepted=True)
+    assert load_one(tir_check, accepted)[0] == "OK"
 
 
 def test_missing_file_same_message(tir_check, tmp_path):

@@ -10,13 +10,17 @@ test vectors (``tests/data/native_vectors.json``) pin them together.
 Only these two sources have a float twin, because only they are pinned by
 the vectors; any other source (the brush model, tabulated data) has none, and
 the point model falls back to numpy for it.
+
+The module needs no numpy: the pythonfmu FMU builds its curves from the
+FMU's Magic Formula parameters (:func:`magic_formula_curves`) or a
+:class:`~combined_slip.pure_slip.tir_parameters.TirParameters`
+(:class:`TirTireAtLoad`) directly.
 """
 
 import math
 
-from .magic_formula import MagicFormulaTire
 from .tir_file import MF52, MF61
-from .tir_tire import EPSILON, TWO_OVER_PI, TirTire
+from .tir_parameters import EPSILON, TWO_OVER_PI
 
 
 def _sign(x):
@@ -73,14 +77,25 @@ class MagicFormulaAtLoad:
 
 def magic_formula_channels(tire):
     """((B, C, D, E) of x, y, z), the slopes B·C·D and the peak factors of a :class:`MagicFormulaTire`."""
-    channels = tuple((m.B, m.C, m.D, m.E) for m in (tire.x, tire.y, tire.z))
-    slopes = tuple(m.B * m.C * m.D for m in (tire.x, tire.y, tire.z))
-    peaks = tuple(m.D * (1.0 if m.C >= 1.0 else math.sin(0.5 * math.pi * m.C)) for m in (tire.x, tire.y))
+    return magic_formula_factors(*((m.B, m.C, m.D, m.E) for m in (tire.x, tire.y, tire.z)))
+
+
+def magic_formula_factors(x, y, z):
+    """:func:`magic_formula_channels` from the channels' (B, C, D, E), checked by the caller."""
+    channels = (tuple(x), tuple(y), tuple(z))
+    slopes = tuple(B * C * D for B, C, D, _ in channels)
+    peaks = tuple(D * (1.0 if C >= 1.0 else math.sin(0.5 * math.pi * C)) for _, C, D, _ in channels[:2])
     return channels, slopes, peaks
 
 
+def magic_formula_curves(x, y, z):
+    """A factory ``Fz -> curves`` of the Magic Formula channels (B, C, D, E) x, y and z."""
+    channels = magic_formula_factors(x, y, z)
+    return lambda Fz: MagicFormulaAtLoad(channels, Fz)
+
+
 class TirTireAtLoad:
-    """The curves of a :class:`TirTire` at load ``Fz``, in the report's axes.
+    """The curves of a :class:`TirTire` (or its :class:`TirParameters`) at load ``Fz``, in the report's axes.
 
     The per-load factors of :meth:`TirTire.longitudinal_factors`,
     :meth:`~TirTire.lateral_factors` and :meth:`~TirTire.aligning_factors`
@@ -213,6 +228,9 @@ def curves_at_load(pure_slip):
     ``offsets`` ((F0x(0), F0y(0), M0z(0)) or None), all floats. Only the
     exact types are accepted: a subclass may change a curve.
     """
+    from .magic_formula import MagicFormulaTire  # numpy's classes, only for the library's own models
+    from .tir_tire import TirTire
+
     if type(pure_slip) is MagicFormulaTire:
         channels = magic_formula_channels(pure_slip)
         return lambda Fz: MagicFormulaAtLoad(channels, Fz)

@@ -22,7 +22,11 @@ section, a value that is not a number where a number is needed (``inf`` and
 coefficient or section that is missing (a truncated file), a section header
 with nothing after it at the end of the file, an unknown unit, and
 coefficients out of range (FNOMIN, LFZO, UNLOADED_RADIUS and LONGVL must be
-> 0; PKY2 and LMUY nonzero). A line is at most :data:`MAX_LINE_LENGTH`
+> 0; PKY2 and LMUY nonzero; every one at most :data:`MAX_COEFFICIENT` in
+magnitude), and coefficients whose curves overflow within the file's load
+and slip ranges (:func:`~combined_slip.pure_slip.tir_parameters.curve_problem`:
+the curves, their stiffnesses, peaks and offsets must stay finite and at most
+1e15 there), so that no accepted file makes the model return NaN. A line is at most :data:`MAX_LINE_LENGTH`
 characters and a file at most :data:`MAX_FILE_SIZE` bytes; anything but a
 regular file (a FIFO, ``/dev/zero``, a directory) is refused, and so is a
 line with a NUL byte. An unknown ``FITTYP`` or ``PROPERTY_FILE_FORMAT`` only
@@ -66,6 +70,7 @@ MF61 = "MF 6.1"
 MAX_LINE_LENGTH = 4000  # characters per line, without the line end
 MAX_FILE_SIZE = 4 * 1024 * 1024  # bytes; real .tir files are a few kB, so this only stops runaway reads
 SHOWN = 40  # characters of a value or key quoted in a message
+MAX_COEFFICIENT = 1e15  # in SI units; real coefficients are below 1e7, and products of a few stay finite
 
 # FITTYP codes: MF-Tyre 5.x / MF 5.2 (5, 6, 21, 51, 52) and MF 6.1/6.2.
 FITTYP_FAMILIES = {5: MF52, 6: MF52, 21: MF52, 51: MF52, 52: MF52, 61: MF61, 62: MF61}
@@ -654,6 +659,15 @@ class TirFile:
                 raise TirError(
                     _message(self.path, entry.line, key, f"must be nonzero, got '{entry.text[:SHOWN]}'")
                 )
+            if not abs(value) <= MAX_COEFFICIENT:
+                raise TirError(
+                    _message(
+                        self.path,
+                        entry.line,
+                        key,
+                        f"must be at most {MAX_COEFFICIENT:g} in magnitude, got '{entry.text[:SHOWN]}'",
+                    )
+                )
 
     def coefficient(self, key):
         """A pure-slip coefficient from its home section (see :data:`COEFFICIENTS`), or its default."""
@@ -682,7 +696,8 @@ def read_tir(path: str | os.PathLike) -> TirFile:
     ------
     TirError
         On a malformed or incomplete file, with file, line and key; also
-        when the file cannot be opened.
+        when the file cannot be opened, and when its coefficients overflow
+        the curves within its load and slip ranges.
 
     Warns
     -----
@@ -707,6 +722,11 @@ def read_tir(path: str | os.PathLike) -> TirFile:
     tir._apply_units()
     messages = tir._resolve_family()
     tir._check_coefficients()
+    from .tir_parameters import curve_problem  # the curves' module imports this one
+
+    problem = curve_problem(tir)
+    if problem is not None:
+        raise TirError(_message(path, 0, "-", problem))
     for message in messages:  # only for a file that loads, as in tir.c
         warnings.warn(message, TirWarning, stacklevel=2)
     return tir

@@ -85,22 +85,15 @@ direction; see "Curves that do not pass through the origin" in
 """
 
 import math
-import os
 from types import MappingProxyType
 from typing import NamedTuple
 
 import numpy as np
 
 from ..conventions import from_iso, to_iso
-from .tir_file import COEFFICIENTS, MF52, TirFile, read_tir
+from .tir_parameters import EPSILON, TWO_OVER_PI, TirParameters
 
 __all__ = ["EPSILON", "AligningFactors", "LateralFactors", "LongitudinalFactors", "TirTire"]
-
-EPSILON = 1e-9  # N, the MF's ε in B = K/(C·D + ε) and SVy/(Ky + ε)
-A_MU = 10.0  # Aμ of the degressive friction scaling λ'μ, (4.E8)
-TWO_OVER_PI = 2.0 / math.pi
-LOAD_RANGE_SECTION = "VERTICAL_FORCE_RANGE"
-DEFAULT_LOAD_RANGE = (0.05, 2.5)  # × nominal load, without FZMIN/FZMAX: the shipped files' typical range
 
 
 def _sign(x):
@@ -160,7 +153,7 @@ class AligningFactors(NamedTuple):
     SHf: np.ndarray
 
 
-class TirTire:
+class TirTire(TirParameters):
     """Pure-slip MF 5.2 / MF 6.1 curves of a .tir file, in the report's axes.
 
     Parameters
@@ -193,50 +186,8 @@ class TirTire:
         model uses it as it is by default.
     """
 
-    driving_data = True
-
-    def __init__(self, source: "str | os.PathLike | TirFile", shifts: bool = True) -> None:
-        self.tir = source if isinstance(source, TirFile) else read_tir(source)
-        self.path = self.tir.path
-        self.name = self.tir.name
-        self.family = self.tir.family
-        self.shifts = bool(shifts)
-        c = {
-            key: self.tir.coefficient(key)
-            for key, _, _, family in COEFFICIENTS
-            if family in (None, self.family)
-        }
-        self._c = c
-        self.nominal_load = c["FNOMIN"] * c["LFZO"]
-        self.unloaded_radius = c["UNLOADED_RADIUS"]
-        self.reference_speed = c["LONGVL"]
-        self._ky_power = 2.0 if self.family == MF52 else c["PKY4"]
-        if self.family == MF52:
-            self._lmux_v, self._lmuy_v = c["LMUX"], c["LMUY"]
-        else:
-            self._lmux_v = A_MU * c["LMUX"] / (1.0 + (A_MU - 1.0) * c["LMUX"])
-            self._lmuy_v = A_MU * c["LMUY"] / (1.0 + (A_MU - 1.0) * c["LMUY"])
-
     def __repr__(self):
         return f"TirTire({self.path!r}, shifts={self.shifts})"
-
-    @property
-    def load_range(self):
-        """(low, high) in N: the loads where the file's curves hold.
-
-        FZMIN and FZMAX of ``[VERTICAL_FORCE_RANGE]`` where given, > 0 and in
-        order; else :data:`DEFAULT_LOAD_RANGE` times the nominal load. Far
-        beyond FZMAX the MF load terms can turn Cα negative (mf_185_80R14.tir
-        near 24 kN), so :class:`~combined_slip.CombinedSlip` reads the curves
-        at the nearest end of this range and scales the forces by the load.
-        """
-        low, high = (DEFAULT_LOAD_RANGE[0] * self.nominal_load, DEFAULT_LOAD_RANGE[1] * self.nominal_load)
-        given = [self.tir.value(key, LOAD_RANGE_SECTION, default=None) for key in ("FZMIN", "FZMAX")]
-        if isinstance(given[0], float) and math.isfinite(given[0]) and given[0] > 0.0:
-            low = given[0]
-        if isinstance(given[1], float) and math.isfinite(given[1]) and given[1] > low:
-            high = given[1]
-        return low, high
 
     @property
     def coefficients(self):

@@ -7,6 +7,8 @@
  */
 #include "pure_slip/tir_file.h"
 
+#include "pure_slip/tir_tire.h"
+
 #include <sys/stat.h>
 
 #include <errno.h>
@@ -22,6 +24,9 @@
 #define TEXT_SIZE 64  /* stored text of a value, NUL included */
 #define WHAT_SIZE 512
 #define MAX_FILE_SIZE (4L * 1024 * 1024) /* bytes; real .tir files are a few kB */
+#define MAX_COEFFICIENT 1e15             /* in SI units, tir_file.py's MAX_COEFFICIENT */
+#define MAX_CURVE_MAGNITUDE 1e15         /* N, N*m, N/rad, tir_parameters.py's */
+#define CHECKED_LOADS 9                  /* loads from FZMIN to FZMAX at which the curves are checked */
 
 #ifndef S_ISREG
 #define S_ISREG(mode) (((mode)&S_IFMT) == S_IFREG)
@@ -732,6 +737,10 @@ static int check(Parser *p, TirModel *model, long line_count)
         if (info->nonzero && value == 0.0) {
             return fail(p, item->line, info->name, "must be nonzero, got '%s'", shown);
         }
+        if (!(fabs(value) <= MAX_COEFFICIENT)) {
+            return fail(p, item->line, info->name, "must be at most %g in magnitude, got '%s'",
+                        MAX_COEFFICIENT, shown);
+        }
         model->coef[i] = value;
     }
 
@@ -739,6 +748,42 @@ static int check(Parser *p, TirModel *model, long line_count)
     for (k = 0; k < 2; k++) {
         const Item *item = &p->load_range[k];
         model->load_range[k] = item->present && item->numeric ? item->value * sizes[1] : 0.0;
+    }
+    return 0;
+}
+
+/* tir_parameters.py's curve_problem: 1 if the curves with their shifts, their stiffnesses, peaks and
+ * offsets exceed MAX_CURVE_MAGNITUDE (or are not finite) at the checked loads and slips. */
+static int curves_overflow(const TirModel *loaded)
+{
+    static const double slips[] = {-1.0, -0.5, -0.1, 0.0, 0.1, 0.5, 1.0};
+    const size_t n_slips = sizeof slips / sizeof slips[0];
+    TirModel model = *loaded;
+    double low, high, values[8 + 3 * sizeof slips / sizeof slips[0]];
+    size_t k, i, n;
+
+    model.shifts = 1;
+    tir_load_range(&model, &low, &high);
+    for (k = 0; k < CHECKED_LOADS; k++) {
+        const double load = low + (high - low) * (double)k / (CHECKED_LOADS - 1);
+        tir_stiffness(&model, load, &values[0], &values[1], &values[2]);
+        tir_peaks(&model, load, &values[3], &values[4]);
+        tir_offsets(&model, load, &values[5], &values[6], &values[7]);
+        n = 8;
+        for (i = 0; i < n_slips; i++) {
+            values[n++] = tir_fx0(&model, slips[i], load);
+        }
+        for (i = 0; i < n_slips; i++) {
+            values[n++] = tir_fy0(&model, 0.5 * TIR_PI * slips[i], load);
+        }
+        for (i = 0; i < n_slips; i++) {
+            values[n++] = tir_mz0(&model, 0.5 * TIR_PI * slips[i], load);
+        }
+        for (i = 0; i < n; i++) {
+            if (!(fabs(values[i]) <= MAX_CURVE_MAGNITUDE)) {
+                return 1;
+            }
+        }
     }
     return 0;
 }
@@ -867,6 +912,14 @@ int tir_load(const char *path, int shifts, TirModel *model, char *error, size_t 
         model->ky_power = c[TIR_PKY4];
         model->lmux_v = TIR_A_MU * c[TIR_LMUX] / (1.0 + (TIR_A_MU - 1.0) * c[TIR_LMUX]);
         model->lmuy_v = TIR_A_MU * c[TIR_LMUY] / (1.0 + (TIR_A_MU - 1.0) * c[TIR_LMUY]);
+    }
+    if (curves_overflow(model)) {
+        memset(model, 0, sizeof *model);
+        return fail(
+            &p, 0, "-",
+            "coefficients too large: the Magic Formula curves exceed %g (or are not finite) within the "
+            "file's load and slip ranges",
+            MAX_CURVE_MAGNITUDE);
     }
     return 0;
 }
