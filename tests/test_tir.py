@@ -959,3 +959,33 @@ def test_below_the_refusal_the_model_gives_finite_forces(tmp_path, name):
     path, _ = write_overflowing(tmp_path, name, accepted=True)
     result = CombinedSlip(TirTire(path)).evaluate(*OVERFLOWING[name][-1])
     assert all(np.isfinite(part) for part in result), result
+
+
+# Issue 28 item 3: loads in other units. The clamped forces at loads outside FZMIN..FZMAX, by hand: the
+# curves read at the nearest end of the range, in N, and every force scaled by Fz/Fz_clamped.
+CLAMPED_POINT = (0.08, 0.04, 15.0)
+
+
+def hand_clamped_forces(path_in_newtons, Fz):
+    """(Fx, Fy, Mz) at ``Fz``: the N file's model at FZMIN or FZMAX (read by regex), scaled by load."""
+    coefficients = hand_coefficients(path_in_newtons)
+    clamped = min(max(Fz, coefficients["FZMIN"]), coefficients["FZMAX"])
+    at_end = CombinedSlip(TirTire(path_in_newtons)).evaluate(*CLAMPED_POINT, clamped)
+    return tuple(float(part) * Fz / clamped for part in at_end[:3])
+
+
+@pytest.mark.parametrize("name", sorted(UNIT_VARIANTS))
+@pytest.mark.parametrize("Fz", [40.0, 20000.0])
+def test_loads_in_other_units_clamp_like_the_newton_file(tmp_path, name, Fz):
+    path, _ = write_unit_variant(tmp_path, name)
+    coefficients = hand_coefficients(PAC2002)
+    tire = TirTire(path)
+    assert tire.load_range == pytest.approx((coefficients["FZMIN"], coefficients["FZMAX"]), rel=1e-13)
+    assert tire.nominal_load == pytest.approx(coefficients["FNOMIN"], rel=1e-13)
+    model = CombinedSlip(tire)
+    assert "outside the load range" in model.load_range_message(Fz)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        result = model.evaluate(*CLAMPED_POINT, Fz)
+        expected = hand_clamped_forces(PAC2002, Fz)
+    assert [float(part) for part in result[:3]] == pytest.approx(expected, rel=1e-12)

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from test_tir import (
+    CLAMPED_POINT,
     FILES,
     MALFORMED_CASES,
     MF61,
@@ -22,6 +23,7 @@ from test_tir import (
     PAC2002,
     SCALED,
     UNIT_VARIANTS,
+    hand_clamped_forces,
     line_index,
     replace_value,
     scaled_files,  # noqa: F401  (fixture)
@@ -258,3 +260,26 @@ def test_syntax_variants(tir_check, tmp_path):
     with pytest.raises(TirError) as error:
         read_tir(path)
     assert load_one(tir_check, path)[0] == f"ERROR {error.value}"
+
+
+@pytest.mark.parametrize("name", sorted(UNIT_VARIANTS))
+@pytest.mark.parametrize("Fz", [40.0, 20000.0])
+def test_native_fmu_clamps_loads_in_other_units_like_the_library(built_fmus, tmp_path, name, Fz):
+    """Issue 28 item 3: the C reader converts FZMIN, FZMAX and FNOMIN too; the FMU's clamped forces
+    are the Python library's and the hand computation's (the N file at the range end, scaled by load)."""
+    from combined_slip.fmi.fmpy_tire import FmuTire
+
+    path, _ = write_unit_variant(tmp_path, name)
+    messages = []
+    tire = FmuTire(
+        built_fmus["native"],
+        {"tir_file": str(path)},
+        logger=lambda status, category, message: messages.append(message),
+    )
+    try:
+        tire.initialize(*CLAMPED_POINT[:2], CLAMPED_POINT[2], Fz)
+        forces = tire.get("Fx", "Fy", "Mz")
+    finally:
+        tire.close()
+    assert list(forces) == pytest.approx(hand_clamped_forces(PAC2002, Fz), rel=1e-9)
+    assert any("outside the load range" in message for message in messages), messages
