@@ -111,7 +111,7 @@ def test_a_co_simulation_step_uses_the_point_model_and_rebuilds_it_when_a_parame
     tire.values["rho_x"] = 1.5
     assert tire.step(1e-3)
     second = tire._model_for_step()
-    assert second is not first and second.model.rho_x == 1.5
+    assert second is not first and second.settings.rho_x == 1.5 and second.model is None
     expected = CombinedSlip(rho_x=1.5).evaluate(0.1, 0.05, 20.0, 4000.0)
     assert tire.values["Fx"] == pytest.approx(float(expected.Fx), rel=1e-12)
     assert messages == []

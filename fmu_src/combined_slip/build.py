@@ -22,6 +22,7 @@ modelDescription/modelDescription3.xml exactly, and fails if it does not.
 """
 
 import argparse
+import ast
 import hashlib
 import re
 import sys
@@ -150,6 +151,22 @@ def bundled_sources():
     )
 
 
+def bundled_text(name, path):
+    """The source the FMU carries for a bundled module: its own, but of an ``__init__`` only the docstring.
+
+    The package's ``__init__`` modules import the library's numpy classes for
+    its users. The slave imports the modules it needs by their full names and
+    none of those imports numpy, so in the FMU the ``__init__`` modules import
+    nothing and the slave runs in any Python that has pythonfmu.
+    """
+    source = path.read_text(encoding="utf-8")
+    if not name.endswith("__init__.py"):
+        return source
+    body = ast.parse(source).body
+    docstring = bool(body) and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant)
+    return "".join(source.splitlines(keepends=True)[: body[0].end_lineno]) if docstring else ""
+
+
 def private_names():
     """(package, slave module): combined_slip_<digest> and CombinedSlipTire_<digest>, as the FMU imports them.
 
@@ -216,7 +233,7 @@ def build_python(dist=DIST):
         for path in sorted(Path(pythonfmu.__file__).parent.glob("*.py")):
             archive.write(path, f"resources/pythonfmu/{path.name}")
         for name, path in bundled_sources():
-            archive.write(path, f"resources/{private}/{name}")
+            archive.writestr(f"resources/{private}/{name}", bundled_text(name, path))
         for path, name in tir_resources():
             archive.write(path, f"resources/{name}")
     return fmu

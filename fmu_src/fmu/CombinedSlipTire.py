@@ -7,7 +7,10 @@ name), and a one-line slave module of the same build's name that imports the
 class: pythonfmu 0.7.0 compiles and runs the slave module's source again for
 every instance, which must not redefine (and leak) classes. So an FMU never
 imports, nor is shadowed by, a ``combined_slip`` the importing process has,
-and two builds in one process keep apart. The build also patches pythonfmu
+and two builds in one process keep apart. In that copy the ``__init__``
+modules import nothing, and nothing the slave imports uses numpy (the step is
+the float model of combined_slip.model.point), so the FMU runs in any Python
+that has pythonfmu. The build also patches pythonfmu
 0.7.0's wrapper so that a Python exception from a slave method returns
 fmi2Error instead of fmi2Fatal; the instance stays usable. So an invalid
 parameter at initialisation, a rejected step and a bad state are exceptions

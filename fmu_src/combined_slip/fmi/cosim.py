@@ -47,15 +47,11 @@ from operator import itemgetter
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
-import numpy as np
-
-from ..comparison.baselines import FrictionEllipse
 from ..conventions import ISO_NEGATED
-from ..model.combined import CombinedSlip, load_range_message
-from ..model.point import point_model
+from ..model.point import fmu_point_model
+from ..model.relaxation import relaxation_rate, relaxed_slip
 from ..model.result import CombinedSlipResult
-from ..model.slips import relaxation_rate, relaxed_slip
-from ..pure_slip import MagicFormula, MagicFormulaTire
+from ..pure_slip.tir_parameters import TirParameters
 from . import interface
 
 OK, WARNING, DISCARD, ERROR = "ok", "warning", "discard", "error"  # discard: Model Exchange evaluations only
@@ -136,46 +132,91 @@ def tir_name(values):
     return values["tir_file"]
 
 
-def build_model(values, resources=None):
-    """The CombinedSlip of a parameter set; ParameterError naming the culprit if it is invalid."""
+def _model_parameters(values, resources, source_class):
+    """(pure-slip source, model choices, explicit limit slips) of a parameter set; ParameterError if invalid.
+
+    The source is ``source_class`` of the chosen .tir file, or None for the
+    constant Magic Formula of the parameters Bx ... Ez.
+    """
     problems = parameter_problems(values)
     if problems:
         raise ParameterError("; ".join(problems))
+    source = None
     tir = tir_name(values)
     if tir:
-        from ..pure_slip.tir_tire import TirTire
-
-        source = "tir_resource" if values["tir_resource"] else "tir_file"
+        variable = "tir_resource" if values["tir_resource"] else "tir_file"
         try:
-            pure_slip = TirTire(resolve_tir_path(tir, resources))
+            source = source_class(resolve_tir_path(tir, resources))
         except (OSError, ValueError) as error:
-            raise ParameterError(f"parameter {source} = {values[source]!r}: {error}") from error
-    else:
-        pure_slip = MagicFormulaTire(
-            *(MagicFormula(*(values[f"{factor}{channel}"] for factor in "BCDE")) for channel in "xyz")
-        )
-    choice = {
+            raise ParameterError(f"parameter {variable} = {values[variable]!r}: {error}") from error
+    choices = {
         name: interface.enumeration_item(enumeration, model_choice(values, name))
         for name, enumeration in MODEL_CHOICES
     }
-    combination = choice.pop("combination")
-    driving_correction = interface.DRIVING_CORRECTIONS[choice.pop("driving_correction")]
+    choices["driving_correction"] = interface.DRIVING_CORRECTIONS[choices["driving_correction"]]
     limits = tuple(values[name] or None for name in ("limit_slip_x", "limit_slip_y"))
-    if combination == "friction_ellipse":
-        return FrictionEllipseTire(pure_slip, bool(values["carcass_compensation"]), limits)
+    return source, choices, limits
+
+
+def _refused_choices(choices, error):
+    """The ParameterError of model choices the model refuses, named as the numpy builder names them."""
+    named = {name: choices[name] for name in ("adhesion", "sliding", "friction")}
+    return ParameterError(f"parameters {named}: {error}")
+
+
+def build_model(values, resources=None):
+    """The numpy CombinedSlip (or FrictionEllipseTire) of a parameter set; ParameterError naming the culprit.
+
+    The library's model for arrays of points; the FMUs step :func:`build_point_model`.
+    """
+    from ..model.combined import CombinedSlip  # numpy, which the pythonfmu FMU does without
+    from ..pure_slip import MagicFormula, MagicFormulaTire
+    from ..pure_slip.tir_tire import TirTire
+
+    source, choices, limits = _model_parameters(values, resources, TirTire)
+    if source is None:
+        source = MagicFormulaTire(
+            *(MagicFormula(*(values[f"{factor}{channel}"] for factor in "BCDE")) for channel in "xyz")
+        )
+    if choices["combination"] == "friction_ellipse":
+        return FrictionEllipseTire(source, bool(values["carcass_compensation"]), limits)
     try:
         return CombinedSlip(
-            pure_slip,
+            source,
             rho_x=values["rho_x"],
             rho_y=values["rho_y"],
             v0=values["v0"] or None,
-            driving_correction=driving_correction,
+            driving_correction=choices["driving_correction"],
             carcass_compensation=bool(values["carcass_compensation"]),
             limit_slips=limits,
-            **choice,
+            adhesion=choices["adhesion"],
+            sliding=choices["sliding"],
+            friction=choices["friction"],
         )
     except ValueError as error:
-        raise ParameterError(f"parameters {choice}: {error}") from error
+        raise _refused_choices(choices, error) from error
+
+
+def build_point_model(values, resources=None):
+    """The float model of a parameter set, as both FMUs step it, without numpy; ParameterError if invalid.
+
+    :func:`~combined_slip.model.point.fmu_point_model` of the parameters: the
+    same model as :func:`build_model`, one point at a time.
+    """
+    source, choices, limits = _model_parameters(values, resources, TirParameters)
+    if source is None:
+        source = tuple(tuple(values[f"{factor}{channel}"] for factor in "BCDE") for channel in "xyz")
+    try:
+        return fmu_point_model(
+            choices,
+            source,
+            bool(values["carcass_compensation"]),
+            limits,
+            (values["rho_x"], values["rho_y"]),
+            values["v0"] or None,
+        )
+    except ValueError as error:
+        raise _refused_choices(choices, error) from error
 
 
 class FrictionEllipseTire:
@@ -186,6 +227,8 @@ class FrictionEllipseTire:
     """
 
     def __init__(self, pure_slip, carcass_compensation, limit_slips):
+        from ..comparison.baselines import FrictionEllipse  # numpy, as build_model
+
         self.ellipse = FrictionEllipse(pure_slip, carcass_compensation, limit_slips)
 
     def limit_slips_at(self, Fz):
@@ -193,9 +236,13 @@ class FrictionEllipseTire:
 
     def load_range_message(self, Fz):
         """As :meth:`CombinedSlip.load_range_message`: the ellipse reads its curves in the same range."""
+        from ..model.combined import load_range_message
+
         return load_range_message(self.ellipse.pure_slip, Fz)
 
     def evaluate(self, lam, alpha, v, Fz):
+        import numpy as np
+
         forces = self.ellipse.evaluate(lam, alpha, v, Fz)
         zero = np.zeros_like(forces.Fx)
         parts = dict.fromkeys(CombinedSlipResult._fields, zero)
@@ -235,16 +282,10 @@ class TireCoSimulation:
         return self.lagged is not None
 
     def _model_for_step(self):
-        """The model of the current parameters, checked and rebuilt when they change.
-
-        For one point the float twin of :mod:`combined_slip.model.point` stands in
-        for the numpy model where the pure-slip source has one.
-        """
+        """The float model (:func:`build_point_model`) of the current parameters, rebuilt when they change."""
         key = CHECKED_VALUES(self.values)
         if key != self._model_key:
-            model = build_model(self.values, self.resources)
-            model.load_range_warned = True  # logged here instead, once per instance
-            self._model = (isinstance(model, CombinedSlip) and point_model(model)) or model
+            self._model = build_point_model(self.values, self.resources)
             self._model_key = key
         return self._model
 

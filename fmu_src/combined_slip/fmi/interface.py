@@ -20,7 +20,7 @@ from xml.etree import ElementTree
 
 from .._version import __version__
 from ..model.rules import NON_NEGATIVE, POSITIVE, Between, Bound, OneOf
-from ..pure_slip.magic_formula import COEFFICIENT_RULES, DEFAULT_X, DEFAULT_Y, DEFAULT_Z
+from ..pure_slip.magic_formula_coefficients import COEFFICIENT_RULES, DEFAULT_COEFFICIENTS
 
 MODEL_NAME = "CombinedSlipTire"
 FMI_VERSION = "2.0"
@@ -299,9 +299,9 @@ VARIABLES = [
     _tunable(
         "rho_y", "Ratio", 1.0, "Ratio of adhesive to sliding friction, lateral, > 0 (Section 4.1)", POSITIVE
     ),
-    *_mf("x", DEFAULT_X, "force"),
-    *_mf("y", DEFAULT_Y, "force"),
-    *_mf("z", DEFAULT_Z, "moment"),
+    *_mf("x", DEFAULT_COEFFICIENTS["x"], "force"),
+    *_mf("y", DEFAULT_COEFFICIENTS["y"], "force"),
+    *_mf("z", DEFAULT_COEFFICIENTS["z"], "moment"),
     _tunable(
         "v0",
         "Velocity",

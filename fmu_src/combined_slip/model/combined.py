@@ -59,7 +59,6 @@ from ..pure_slip import MagicFormulaTire, PureSlipModel
 from . import slips
 from .limit_slips import LIMIT_SLIP_RULES, curve_limit_slips
 from .partition import (
-    FRICTION_MODELS,
     adhesion_denominator,
     adhesion_fraction,
     adhesive_trail,
@@ -69,17 +68,25 @@ from .partition import (
 )
 from .result import CombinedSlipResult
 from .rules import POSITIVE
+from .settings import (  # noqa: F401  (the choices and constants are part of this module's API too)
+    ADHESION_MODELS,
+    DEFAULT_REFERENCE_SPEED,
+    DRIVING_CORRECTIONS,
+    NUMERIC_LOAD_RANGE,
+    PROJECTION_ONLY_SLIDING,
+    SECANT_LINEAR_LIMIT,
+    SLIDING_MODELS,
+    check_choices,
+    checked_limit_slips,
+    curve_load_range,
+    load_range_text,
+    reference_speed,
+    uses_driving_correction,
+)
 from .slips import kinematics, pure_normalised_slip_x, pure_normalised_slip_y, saturated_ratio
 
-ADHESION_MODELS = ("deformation", "region")
-SLIDING_MODELS = ("deformation", "region", "velocity", "velocity_component")
-PROJECTION_ONLY_SLIDING = ("deformation", "velocity_component")
-DEFAULT_REFERENCE_SPEED = 10.0
-DRIVING_CORRECTIONS = ("auto", True, False)
 BACKENDS = ("numpy", "native")
 BLOCK_SIZE = 16384  # points per block of a large evaluation
-SECANT_LINEAR_LIMIT = 1e-8  # below this slip the secant slope of a curve is its stiffness
-NUMERIC_LOAD_RANGE = (1e-100, 1e100)  # N; products of load-proportional terms stay finite inside
 
 
 class LoadRangeWarning(UserWarning):
@@ -141,22 +148,6 @@ def evaluation_load(pure_slip, Fz):
     return np.where(Fz > 0.0, Fz, getattr(pure_slip, "nominal_load", 1.0))
 
 
-def curve_load_range(pure_slip):
-    """(low, high) in N: the loads at which the pure-slip curves are read.
-
-    The model's own ``load_range`` (a ``.tir`` file's FZMIN and FZMAX) within
-    :data:`NUMERIC_LOAD_RANGE`. A load outside is read at the nearest end and
-    every force and moment scaled by Fz/Fz_clamped, so forces stay finite and
-    continuous for any Fz > 0 and vanish with Fz; this is exact for the
-    constant-coefficient Magic Formula, whose forces are proportional to Fz.
-    """
-    low, high = NUMERIC_LOAD_RANGE
-    if hasattr(pure_slip, "load_range"):
-        own_low, own_high = pure_slip.load_range
-        low, high = max(low, own_low), min(high, own_high)
-    return low, max(low, high)
-
-
 def load_range_message(pure_slip, Fz):
     """Why a load is outside a pure-slip model's own ``load_range``, or None if none is (or it has none)."""
     if not hasattr(pure_slip, "load_range"):
@@ -166,11 +157,7 @@ def load_range_message(pure_slip, Fz):
     outside = (Fz > 0.0) & ((Fz < low) | (Fz > high))
     if not np.any(outside):
         return None
-    first = float(Fz[outside].ravel()[0])
-    return (
-        f"Fz = {first!r} N is outside the load range [{low!r}, {high!r}] N of {pure_slip.name}; "
-        "its curves are read at the nearest end and the forces scaled by Fz/Fz_clamped"
-    )
+    return load_range_text(float(Fz[outside].ravel()[0]), (low, high), pure_slip.name)
 
 
 def derived_limit_slips(stiffness, peaks, carcass_compensation=True):
@@ -209,19 +196,6 @@ def limit_slips_of(pure_slip, Fz, carcass_compensation=True, explicit=None, rule
     else:
         own = derived_limit_slips(pure_slip.stiffness(Fz), pure_slip.peaks(Fz), carcass_compensation)
     return tuple(o if e is None else e for e, o in zip(explicit, own))
-
-
-def uses_driving_correction(pure_slip, driving_correction="auto"):
-    """Whether the Section 4.4 driving correction applies to ``pure_slip``.
-
-    An explicit True or False wins. "auto" applies it when the model is valid
-    for braking only, as the report assumes of its Magic Formula: when its
-    ``driving_data`` is False or absent. A model with its own driving data
-    (a .tir file, a table with λ < 0 points, the brush model) is used as it is.
-    """
-    if driving_correction == "auto":
-        return not getattr(pure_slip, "driving_data", False)
-    return bool(driving_correction)
 
 
 def _require(value, name, condition, message):
@@ -296,43 +270,22 @@ class CombinedSlip:
         limit_slip_rule: str = "peak",
         backend: str = "numpy",
     ) -> None:
-        if adhesion not in ADHESION_MODELS:
-            raise ValueError(f"adhesion must be one of {ADHESION_MODELS}, got {adhesion!r}")
-        if sliding not in SLIDING_MODELS:
-            raise ValueError(f"sliding must be one of {SLIDING_MODELS}, got {sliding!r}")
-        if friction not in FRICTION_MODELS:
-            raise ValueError(f"friction must be one of {FRICTION_MODELS}, got {friction!r}")
+        check_choices(adhesion, sliding, friction, driving_correction)
         if limit_slip_rule not in LIMIT_SLIP_RULES:
             raise ValueError(f"limit_slip_rule must be one of {LIMIT_SLIP_RULES}, got {limit_slip_rule!r}")
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-        if driving_correction not in DRIVING_CORRECTIONS:
-            raise ValueError(f"driving_correction must be 'auto', True or False, got {driving_correction!r}")
-        if sliding in PROJECTION_ONLY_SLIDING and friction != "projection":
-            raise ValueError(
-                f"sliding={sliding!r} is defined by the report for slip-projection friction only "
-                f"(Remarks 5 and 9); use friction='projection', not {friction!r}"
-            )
         POSITIVE.require("rho_x", rho_x)
         POSITIVE.require("rho_y", rho_y)
         self.pure_slip = MagicFormulaTire() if pure_slip is None else pure_slip
-        if v0 is None:
-            v0 = getattr(self.pure_slip, "reference_speed", DEFAULT_REFERENCE_SPEED)
-        POSITIVE.require("v0", v0)
-        if limit_slips is not None:
-            limit_slips = tuple(None if value is None else float(value) for value in limit_slips)
-            if len(limit_slips) != 2 or not all(
-                value is None or POSITIVE.holds(value) for value in limit_slips
-            ):
-                raise ValueError(
-                    f"limit_slips must be two values, each finite and > 0 or None, got {limit_slips!r}"
-                )
+        v0 = reference_speed(self.pure_slip, v0)
+        limit_slips = checked_limit_slips(limit_slips)
         self.adhesion = adhesion
         self.sliding = sliding
         self.friction = friction
         self.rho_x = float(rho_x)
         self.rho_y = float(rho_y)
-        self.v0 = float(v0)
+        self.v0 = v0
         self.driving_correction = uses_driving_correction(self.pure_slip, driving_correction)
         self.carcass_compensation = bool(carcass_compensation)
         self.limit_slips = limit_slips

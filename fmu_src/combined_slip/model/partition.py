@@ -5,9 +5,8 @@ expression below is written for partial sliding and reaches its
 full-sliding value at ψ = 1.
 """
 
+from .settings import FRICTION_MODELS
 from .slips import unit_vector
-
-FRICTION_MODELS = ("collinear", "projection", "mdr")
 
 
 def adhesion_denominator(psi, rho):

@@ -10,8 +10,8 @@ operations, so that the two agree to rounding. The stored test vectors
 (``tests/data/native_vectors.json``) pin it to the numpy model for every
 variant, the .tir curves and their offsets.
 
-The numpy model stays the reference and the fallback. :meth:`PointModel.evaluate`
-hands the point to it
+The numpy model stays the reference and, in the library, the fallback.
+:meth:`PointModel.evaluate` hands the point to it
 
 * for limit slips fitted to the whole curves, and for a pure-slip source
   without a float twin (see
@@ -23,20 +23,38 @@ hands the point to it
   not > 0) or float arithmetic raises (a division by zero, a math domain or
   range error), so that errors and their messages are the numpy model's.
 
+The pythonfmu FMU runs without numpy: :func:`fmu_point_model` builds its
+model from the FMU's parameters alone (a Magic Formula or a .tir file, the
+sources with a float twin, and the peak limit-slip rule), with no fallback.
+There a failed check raises the numpy model's ValueError itself, and float
+arithmetic that raises is a ValueError saying so; numpy would give a
+non-finite output, which the co-simulation rejects all the same.
+:class:`PointFrictionEllipse` is the FMU's friction-ellipse option in floats.
+
 Inputs are those a co-simulation step passes on: finite, |λ| ≤ 1,
 |α| ≤ π/2 and v ≥ 0.
 """
 
 import math
+from typing import NamedTuple
 
-from ..pure_slip.point import curves_at_load
-from .combined import SECANT_LINEAR_LIMIT
+from ..pure_slip.point import TirTireAtLoad, curves_at_load, magic_formula_curves
 from .result import CombinedSlipResult
-from .slips import SAFE_NORMS
+from .rules import POSITIVE
+from .settings import (
+    SAFE_NORMS,
+    SECANT_LINEAR_LIMIT,
+    check_choices,
+    checked_limit_slips,
+    curve_load_range,
+    load_range_text,
+    reference_speed,
+    uses_driving_correction,
+)
 
 
 class _Unsupported(Exception):
-    """A point the float path leaves to the numpy model."""
+    """A point the float path leaves to the numpy model; its text is the numpy model's error."""
 
 
 def _sign(x):
@@ -114,39 +132,84 @@ def _clip(x):
     return -1.0 if x < -1.0 else (1.0 if x > 1.0 else x)
 
 
+class PointSettings(NamedTuple):
+    """What :class:`PointModel` needs of a model and its pure-slip source, as CombinedSlip holds it."""
+
+    adhesion: str
+    sliding: str
+    friction: str
+    rho_x: float
+    rho_y: float
+    v0: float
+    driving_correction: bool
+    carcass_compensation: bool
+    limit_slips: tuple | None  # explicit (σx°, σy°), a component None where derived
+    load_range: tuple  # (low, high) in N at which the curves are read
+    nominal_load: float  # where an unloaded wheel is evaluated
+    own_load_range: tuple | None  # the source's own range, for the load-range message
+    source_name: str
+
+
+def settings_of(model):
+    """The :class:`PointSettings` of a :class:`~combined_slip.CombinedSlip`."""
+    pure = model.pure_slip
+    return PointSettings(
+        model.adhesion,
+        model.sliding,
+        model.friction,
+        model.rho_x,
+        model.rho_y,
+        model.v0,
+        model.driving_correction,
+        model.carcass_compensation,
+        model.limit_slips,
+        model.load_range,
+        getattr(pure, "nominal_load", 1.0),
+        getattr(pure, "load_range", None),
+        getattr(pure, "name", repr(pure)),
+    )
+
+
 class PointModel:
     """A :class:`~combined_slip.CombinedSlip` evaluated one point at a time in floats.
 
-    Build it with :func:`point_model`, which returns None where the model's
-    pure-slip source has no float twin.
+    Build it with :func:`point_model` from a CombinedSlip (which it falls back
+    to, as ``model``), or with :func:`fmu_point_model` from the FMU's
+    parameters (``model`` None: no fallback).
     """
 
-    def __init__(self, model, curves_at):
-        self.model = model
+    def __init__(self, settings, curves_at, fallback=None):
+        self.settings = settings
+        self.model = fallback
         self._curves_at = curves_at
-        self._adhesion, self._sliding, self._friction = model.adhesion, model.sliding, model.friction
-        self._rho_x, self._rho_y, self._v0 = model.rho_x, model.rho_y, model.v0
-        self._driving_correction = model.driving_correction
-        self._carcass_compensation = model.carcass_compensation
-        self._nominal_load = getattr(model.pure_slip, "nominal_load", 1.0)
-        self._load_range = model.load_range
-        self._own_load_range = getattr(model.pure_slip, "load_range", None)
-        self._explicit_limits = model.limit_slips or (None, None)
+        self._adhesion, self._sliding, self._friction = settings.adhesion, settings.sliding, settings.friction
+        self._rho_x, self._rho_y, self._v0 = settings.rho_x, settings.rho_y, settings.v0
+        self._driving_correction = settings.driving_correction
+        self._carcass_compensation = settings.carcass_compensation
+        self._nominal_load = settings.nominal_load
+        self._load_range = settings.load_range
+        self._own_load_range = settings.own_load_range
+        self._explicit_limits = settings.limit_slips or (None, None)
 
     def evaluate(self, lam, alpha, v, Fz):
-        """:class:`CombinedSlipResult` of floats at one point; the numpy model's where it must decide."""
+        """:class:`CombinedSlipResult` of floats at one point; the numpy model's where it must decide.
+
+        Without a numpy model, ValueError where it would refuse the point or
+        where float arithmetic fails.
+        """
         try:
             return self._evaluate(lam, alpha, v, Fz)
-        except (_Unsupported, ArithmeticError, ValueError):
+        except (_Unsupported, ArithmeticError, ValueError) as error:
+            if self.model is None:
+                if isinstance(error, _Unsupported):
+                    raise ValueError(str(error)) from None
+                raise ValueError(f"the model's arithmetic fails at this point ({error})") from None
             result = self.model.evaluate(lam, alpha, v, Fz)
             return CombinedSlipResult(*(float(part) for part in result))
 
     def load_range_message(self, Fz):
-        """:meth:`CombinedSlip.load_range_message` for one load, without numpy where it is inside."""
-        own = self._own_load_range
-        if own is None or not Fz > 0.0 or own[0] <= Fz <= own[1]:
-            return None
-        return self.model.load_range_message(Fz)
+        """:meth:`CombinedSlip.load_range_message` for one load, in floats."""
+        return _load_range_message(self.settings, Fz)
 
     def _limit_slips(self, curves):
         """(σx°, σy°) as :meth:`CombinedSlip.limit_slips_at` for a source without its own ``limit_slips``."""
@@ -171,11 +234,13 @@ class PointModel:
         load = min(max(given_load, low), high)  # np.clip to the curves' load range
         curves = self._curves_at(load)
         c_lambda, c_alpha, c_z = curves.stiffness
-        if not (c_lambda > 0.0 and c_alpha > 0.0):
-            raise _Unsupported
+        for name, value in (("C_lambda", c_lambda), ("C_alpha", c_alpha)):
+            if not value > 0.0:
+                raise _Unsupported(f"pure-slip stiffness {name} must be > 0, got {value!r}")
         limit_x, limit_y = self._limit_slips(curves)
-        if not (math.isfinite(limit_x) and limit_x > 0.0 and math.isfinite(limit_y) and limit_y > 0.0):
-            raise _Unsupported
+        for name, value in (("sigma_x0", limit_x), ("sigma_y0", limit_y)):
+            if not (math.isfinite(value) and value > 0.0):
+                raise _Unsupported(f"limit slip {name} must be finite and > 0, got {value!r}")
         # Subtracting a zero offset changes no value, so curves without offsets take the same path.
         offsets = curves.offsets
         offset_x, offset_y, offset_z = offsets if offsets is not None else (0.0, 0.0, 0.0)
@@ -332,4 +397,91 @@ def point_model(model):
     if hasattr(model.pure_slip, "limit_slips") or model.limit_slip_rule != "peak":
         return None
     curves_at = curves_at_load(model.pure_slip)
-    return None if curves_at is None else PointModel(model, curves_at)
+    return None if curves_at is None else PointModel(settings_of(model), curves_at, model)
+
+
+def _load_range_message(settings, Fz):
+    """Why the load Fz is outside the source's own load range, or None."""
+    own = settings.own_load_range
+    if own is None or not Fz > 0.0 or own[0] <= Fz <= own[1]:
+        return None
+    return load_range_text(float(Fz), own, settings.source_name)
+
+
+class PointFrictionEllipse:
+    """The friction ellipse (13)-(14) at one point in floats, as the FMU's ``combination`` option gives it.
+
+    The twin of :class:`~combined_slip.comparison.baselines.FrictionEllipse`
+    behind :class:`~combined_slip.fmi.cosim.FrictionEllipseTire`: Fx = F0x(λ)
+    and Fy = F0y(α)·√(1 − (Fx/F0x*)²) with the curves read inside their load
+    range and scaled to the load, zero off the ground; Mz and the parts are 0.
+    Only the load fields of ``settings`` (a :class:`PointSettings`) are used.
+    """
+
+    def __init__(self, settings, curves_at):
+        self.settings = settings
+        self._curves_at = curves_at
+
+    def load_range_message(self, Fz):
+        return _load_range_message(self.settings, Fz)
+
+    def evaluate(self, lam, alpha, v, Fz):
+        on_ground = Fz > 0.0
+        given_load = Fz if on_ground else self.settings.nominal_load
+        low, high = self.settings.load_range
+        load = min(max(given_load, low), high)
+        try:
+            curves = self._curves_at(load)
+            Fx = curves.fx0(lam)
+            ratio = Fx / curves.peaks[0]
+            share = 1.0 - ratio * ratio
+            Fy = curves.fy0(alpha) * math.sqrt(min(max(share, 0.0), 1.0))
+        except (ArithmeticError, ValueError) as error:
+            raise ValueError(f"the model's arithmetic fails at this point ({error})") from None
+        scale = (given_load / load) if on_ground else 0.0
+        return CombinedSlipResult(Fx * scale, Fy * scale, *(0.0,) * 8)
+
+
+def fmu_point_model(choices, pure_slip, carcass_compensation, limit_slips, rho=(1.0, 1.0), v0=None):
+    """The float model of the FMU's parameters, built without numpy.
+
+    ``choices`` holds ``combination`` ("semi_empirical" or
+    "friction_ellipse"), ``adhesion``, ``sliding``, ``friction`` and
+    ``driving_correction`` ("auto", True or False); ``pure_slip`` is the
+    channels ((B, C, D, E) of x, y, z) of a constant Magic Formula or a
+    :class:`~combined_slip.pure_slip.tir_parameters.TirParameters`.
+    ValueError, with CombinedSlip's words, for values it would refuse.
+    """
+    if isinstance(pure_slip, tuple):
+        source, curves_at = None, magic_formula_curves(*pure_slip)
+    else:
+        source, curves_at = pure_slip, (lambda Fz: TirTireAtLoad(pure_slip, Fz))
+    limit_slips = checked_limit_slips(limit_slips)
+    own_range = getattr(source, "load_range", None)
+    common = dict(
+        limit_slips=limit_slips,
+        load_range=curve_load_range(source),
+        nominal_load=getattr(source, "nominal_load", 1.0),
+        own_load_range=own_range,
+        source_name=getattr(source, "name", "the Magic Formula"),
+    )
+    if choices["combination"] == "friction_ellipse":  # no choice but the load fields matters here
+        settings = PointSettings(
+            "deformation", "velocity", "collinear", 1.0, 1.0, 1.0, False, carcass_compensation, **common
+        )
+        return PointFrictionEllipse(settings, curves_at)
+    check_choices(choices["adhesion"], choices["sliding"], choices["friction"], choices["driving_correction"])
+    for name, value in zip(("rho_x", "rho_y"), rho):
+        POSITIVE.require(name, value)
+    settings = PointSettings(
+        choices["adhesion"],
+        choices["sliding"],
+        choices["friction"],
+        float(rho[0]),
+        float(rho[1]),
+        reference_speed(source, v0),
+        uses_driving_correction(source, choices["driving_correction"]),
+        bool(carcass_compensation),
+        **common,
+    )
+    return PointModel(settings, curves_at)

@@ -1,8 +1,11 @@
 """The result type shared by the brush model and the semi-empirical model."""
 
-from typing import NamedTuple
+from __future__ import annotations
 
-import numpy as np
+from typing import TYPE_CHECKING, NamedTuple
+
+if TYPE_CHECKING:  # the point model and the pythonfmu FMU fill it with floats, without numpy
+    import numpy as np
 
 
 class CombinedSlipResult(NamedTuple):

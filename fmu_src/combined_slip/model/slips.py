@@ -23,6 +23,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .settings import SAFE_NORMS
+
 
 class Kinematics(NamedTuple):
     """Slip quantities of a combined slip (λ, α) shared by all the properties."""
@@ -56,9 +58,6 @@ def cos_sin(alpha):
     t2 = t * t
     inverse = 1.0 / (1.0 + t2)
     return (1.0 - t2) * inverse, 2.0 * t * inverse
-
-
-SAFE_NORMS = (1e-150, 1e150)  # where √(x² + y²) neither underflows nor overflows in its squares
 
 
 def norm(x, y):

@@ -15,10 +15,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..model.rules import CURVATURE, POSITIVE
-
-# What each coefficient must be; the FMU parameters Bx ... Ez carry the same rules.
-COEFFICIENT_RULES = {"B": POSITIVE, "C": POSITIVE, "D": POSITIVE, "E": CURVATURE}
+from .magic_formula_coefficients import COEFFICIENT_RULES, DEFAULT_COEFFICIENTS
 
 
 @dataclass(frozen=True)
@@ -62,14 +59,10 @@ class MagicFormula:
         return (self.D * shape) * np.asarray(Fz, dtype=float)
 
 
-# A passenger-car tire on dry asphalt. The longitudinal channel is the
-# classic dry-tarmac set (Cλ = 19 Fz, peak at λ ≈ 0.18); the lateral one gives
-# Cα = 13.6 Fz/rad with its peak μ = 0.95 at α ≈ 9.7°; the aligning channel
-# gives a pneumatic trail of 20 mm at small α (contact half-length a = 3Cz/Cα
-# = 61 mm, (142)) and a peak of 15 mm·Fz at α ≈ 4.7°, changing sign near 17°.
-DEFAULT_X = MagicFormula(B=10.0, C=1.9, D=1.0, E=0.97)
-DEFAULT_Y = MagicFormula(B=11.0, C=1.3, D=0.95, E=-1.0)
-DEFAULT_Z = MagicFormula(B=8.0, C=2.3, D=0.015, E=-2.0)
+# The default passenger-car tire (see magic_formula_coefficients).
+DEFAULT_X = MagicFormula(*DEFAULT_COEFFICIENTS["x"])
+DEFAULT_Y = MagicFormula(*DEFAULT_COEFFICIENTS["y"])
+DEFAULT_Z = MagicFormula(*DEFAULT_COEFFICIENTS["z"])
 
 
 @dataclass(frozen=True)
