@@ -8,8 +8,8 @@ import pytest
 
 from combined_slip import BrushTire, CombinedSlip, MagicFormulaTire, TabulatedTire, TirTire
 from combined_slip.data import tir_path
-from combined_slip.fmi.cosim import TireCoSimulation, build_model
-from combined_slip.model.point import PointModel, point_model
+from combined_slip.fmi.cosim import TireCoSimulation, build_model, build_point_model
+from combined_slip.model.point import PointFrictionEllipse, PointModel, point_model
 
 VECTORS = vectors.load_vectors()
 
@@ -33,6 +33,36 @@ def test_point_model_matches_the_vectors(group):
         f"{vectors.OUTPUTS[worst[1]]} at (lambda, alpha, v, Fz) = {points[worst[0]]}: "
         f"point {actual[worst]!r}, numpy {expected[worst]!r}"
     )
+
+
+@pytest.mark.parametrize("group", VECTORS["groups"], ids=[g["name"] for g in VECTORS["groups"]])
+def test_the_fmu_float_model_matches_the_vectors_and_refuses_their_refused_points(group):
+    """build_point_model, the pythonfmu FMU's model without numpy: every group, friction ellipse included."""
+    model = build_point_model(dict(vectors.DEFAULTS, **group["parameters"]), vectors.TIR_RESOURCES)
+    assert model.model is None if isinstance(model, PointModel) else isinstance(model, PointFrictionEllipse)
+    points, expected = vectors.report_axes(group, vectors.group_points(VECTORS, group), group["outputs"])
+    actual = point_outputs(model, points)
+    excess = np.abs(actual - expected) - vectors.tolerance(expected, points)
+    assert np.all(excess <= 0.0), np.unravel_index(np.argmax(excess), excess.shape)
+    every = [tuple(p) for p in VECTORS["common_points"]] + [tuple(p) for p in group["boundary_points"]]
+    for index, message in group["refused"]:
+        point = vectors.report_axes(group, [every[index]], [[0.0] * len(vectors.OUTPUTS)])[0][0]
+        with pytest.raises(ValueError) as refused:
+            model.evaluate(*point)
+        assert str(refused.value) == message
+
+
+def test_without_numpy_a_refused_point_raises_the_numpy_models_error(monkeypatch):
+    """The FMU's float model has no numpy model to hand a point to: it raises that model's error itself."""
+    model = build_point_model(vectors.DEFAULTS)
+    unusable = SimpleNamespace(stiffness=(-5.0, 1.0, 1.0), peaks=(1.0, 1.0), offsets=None)
+    monkeypatch.setattr(model, "_curves_at", lambda load: unusable)
+    with pytest.raises(ValueError, match=r"^pure-slip stiffness C_lambda must be > 0, got -5\.0$"):
+        model.evaluate(0.1, 0.05, 20.0, 4000.0)
+    numpy_model = CombinedSlip()
+    monkeypatch.setattr(numpy_model.pure_slip.__class__, "stiffness", lambda self, Fz: (-5.0, 1.0, 1.0))
+    with pytest.raises(ValueError, match=r"^pure-slip stiffness C_lambda must be > 0, got -5\.0$"):
+        numpy_model.evaluate(0.1, 0.05, 20.0, 4000.0)
 
 
 def test_the_point_path_computes_its_own_results():
