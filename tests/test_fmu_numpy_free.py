@@ -8,10 +8,13 @@ run the built FMU in interpreters where ``import numpy`` raises.
 """
 
 import json
+import os
+import re
 import subprocess
 import sys
 import textwrap
 import zipfile
+from pathlib import Path
 
 import make_native_vectors as vectors
 import pytest
@@ -146,3 +149,37 @@ def test_the_bundled_package_imported_alone_leaves_numpy_out(fmu_path, fmu_kind,
     done = subprocess.run([sys.executable, "-c", textwrap.dedent(script)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "[]"
+
+
+@pytest.mark.parametrize("fmu_kind", ["python"], indirect=True)
+def test_a_c_host_exits_cleanly_after_running_the_fmu(built_fmus, fmu_path, fmu_kind, tmp_path):
+    """tests/c/host.c steps the FMU and exits: 0 every time, where numpy's teardown aborted it (rc 134).
+
+    The host has no Python of its own, so libpython is preloaded, as a C
+    importer of a pythonfmu FMU must; numpy stays importable on the path, so
+    only the FMU's own imports decide.
+    """
+    import sysconfig
+
+    library = Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var("LDLIBRARY")
+    if not (sysconfig.get_config_var("Py_ENABLE_SHARED") and library.is_file()):
+        pytest.skip(f"this Python has no shared libpython ({library}) for a C host to preload")
+    for kind, path in (("native", built_fmus["native"]), ("python", fmu_path)):
+        with zipfile.ZipFile(path) as archive:
+            archive.extractall(tmp_path / kind)
+    host = tmp_path / "host"
+    subprocess.run(
+        ["gcc", "-std=c99", "-O2", "-I", str(tmp_path / "native" / "sources"), "-o", str(host)]
+        + [str(Path(__file__).parent / "c" / "host.c"), "-ldl", "-lm"],
+        check=True,
+    )
+    unpacked = tmp_path / "python"
+    guid = re.search(r'guid="([^"]+)"', (unpacked / "modelDescription.xml").read_text()).group(1)
+    site = sysconfig.get_paths()["purelib"]
+    environment = dict(os.environ, LD_PRELOAD=str(library), PYTHONPATH=site)
+    command = [str(host), "bench", str(unpacked / "binaries" / "linux64" / "CombinedSlipTire.so"), guid]
+    command += [(unpacked / "resources").as_uri(), "200"]
+    for _ in range(5):  # the abort came at every exit, after correct results
+        done = subprocess.run(command, capture_output=True, text=True, timeout=120, env=environment)
+        assert done.returncode == 0, done.stdout + done.stderr
+        assert "ns per step (200 steps" in done.stdout
