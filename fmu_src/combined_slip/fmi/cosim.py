@@ -167,7 +167,7 @@ def _refused_choices(choices, error):
 def build_model(values, resources=None):
     """The numpy CombinedSlip (or FrictionEllipseTire) of a parameter set; ParameterError naming the culprit.
 
-    The library's model for arrays of points; the FMUs step :func:`build_point_model`.
+    The library's model for arrays of points; a co-simulation step takes :func:`build_point_model`.
     """
     from ..model.combined import CombinedSlip  # numpy, which the pythonfmu FMU does without
     from ..pure_slip import MagicFormula, MagicFormulaTire
@@ -198,7 +198,7 @@ def build_model(values, resources=None):
 
 
 def build_point_model(values, resources=None):
-    """The float model of a parameter set, as both FMUs step it, without numpy; ParameterError if invalid.
+    """The float model of a parameter set, which the pythonfmu FMU steps without numpy; ParameterError if bad.
 
     :func:`~combined_slip.model.point.fmu_point_model` of the parameters: the
     same model as :func:`build_model`, one point at a time.
