@@ -464,3 +464,12 @@ def test_the_win64_wrapper_returns_fmi2error_for_a_slave_exception(fmu_path, fmu
         start = max(s for s in starts if s < site)
         holders.update(name for name, at in exports.items() if at == start)
     assert holders == {f"fmi2{name}" for name in HANDLED_FUNCTIONS}
+
+
+@pytest.mark.parametrize("platform", ["linux64", "win64"])
+def test_an_unknown_wrapper_binary_is_refused_not_patched(platform):
+    """Only pythonfmu 0.7.0's own binaries are patched: another build has other bytes at other places."""
+    from combined_slip.build import patched_wrapper
+
+    with pytest.raises(SystemExit, match=f"pythonfmu's {platform} wrapper is not the 0.7.0 one"):
+        patched_wrapper(b"\xb8\x04\x00\x00\x00\xe9" * 20, platform)
