@@ -898,3 +898,94 @@ def test_mf_combined_needs_combined_coefficients(tmp_path):
     del lines[line_index(lines, "RCY1")]
     with pytest.raises(ValueError, match=r"\(RCY1 missing\)"):
         MagicFormulaCombined(write_lines(tmp_path / "no_rcy1.tir", lines))
+
+
+# Issue 26 item 2: files both readers accepted whose coefficients overflow the curves, so that the
+# library returned NaN: (file, key, value, message, a value of the same sign that is accepted, a point
+# (λ, α, v, Fz) where CombinedSlip gave NaN).
+OVERFLOWING = {
+    "mf61-PKY1": (
+        MF61,
+        "PKY1",
+        "-1e300",
+        "PKY1: must be at most 1e+15 in magnitude",
+        "-1e9",
+        (1.0, 0.5, 0.0, 6000.0),
+    ),
+    "sedan-QDZ7": (
+        SEDAN,
+        "QDZ7",
+        "1e308",
+        "QDZ7: must be at most 1e+15 in magnitude",
+        "1e9",
+        (0.05, 0.02, 15.0, 3000.0),
+    ),
+    # Within the coefficient bound: exp(PKX3·dfz) overflows at FZMAX (dfz = 1.5) ...
+    "mf61-PKX3": (MF61, "PKX3", "1000", "-: coefficients too large", "10", (0.1, 0.05, 10.0, 9000.0)),
+    # ... and the residual torque exceeds the curve bound.
+    "sedan-QDZ7-bound": (
+        SEDAN,
+        "QDZ7",
+        "1e15",
+        "-: coefficients too large",
+        "1e9",
+        (0.05, 0.02, 15.0, 3000.0),
+    ),
+}
+
+
+def write_overflowing(directory, name, accepted=False):
+    """A copy of a shipped file with one overflowing (or accepted) value, and the error read_tir raises."""
+    source, key, text, what, accepted_text, _ = OVERFLOWING[name]
+    lines = replace_value(source_lines(source), key, accepted_text if accepted else text)
+    path = write_lines(Path(directory) / f"{name}.tir", lines)
+    line = line_index(lines, key) + 1 if what.startswith(key) else 0
+    return path, f"{path}: line {line}: {what}"
+
+
+@pytest.mark.parametrize("name", sorted(OVERFLOWING))
+def test_coefficients_that_overflow_the_curves_are_refused(tmp_path, name):
+    path, message = write_overflowing(tmp_path, name)
+    with pytest.raises(TirError) as refused:
+        read_tir(path)
+    assert str(refused.value).startswith(message)
+    with pytest.raises(TirError, match=re.escape(message)):
+        TirTire(path)
+
+
+@pytest.mark.parametrize("name", sorted(OVERFLOWING))
+def test_below_the_refusal_the_model_gives_finite_forces(tmp_path, name):
+    """The accepted side of each refusal evaluates to finite forces where the overflowing file gave NaN."""
+    path, _ = write_overflowing(tmp_path, name, accepted=True)
+    result = CombinedSlip(TirTire(path)).evaluate(*OVERFLOWING[name][-1])
+    assert all(np.isfinite(part) for part in result), result
+
+
+# Issue 28 item 3: loads in other units. The clamped forces at loads outside FZMIN..FZMAX, by hand: the
+# curves read at the nearest end of the range, in N, and every force scaled by Fz/Fz_clamped.
+CLAMPED_POINT = (0.08, 0.04, 15.0)
+
+
+def hand_clamped_forces(path_in_newtons, Fz):
+    """(Fx, Fy, Mz) at ``Fz``: the N file's model at FZMIN or FZMAX (read by regex), scaled by load."""
+    coefficients = hand_coefficients(path_in_newtons)
+    clamped = min(max(Fz, coefficients["FZMIN"]), coefficients["FZMAX"])
+    at_end = CombinedSlip(TirTire(path_in_newtons)).evaluate(*CLAMPED_POINT, clamped)
+    return tuple(float(part) * Fz / clamped for part in at_end[:3])
+
+
+@pytest.mark.parametrize("name", sorted(UNIT_VARIANTS))
+@pytest.mark.parametrize("Fz", [40.0, 20000.0])
+def test_loads_in_other_units_clamp_like_the_newton_file(tmp_path, name, Fz):
+    path, _ = write_unit_variant(tmp_path, name)
+    coefficients = hand_coefficients(PAC2002)
+    tire = TirTire(path)
+    assert tire.load_range == pytest.approx((coefficients["FZMIN"], coefficients["FZMAX"]), rel=1e-13)
+    assert tire.nominal_load == pytest.approx(coefficients["FNOMIN"], rel=1e-13)
+    model = CombinedSlip(tire)
+    assert "outside the load range" in model.load_range_message(Fz)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        result = model.evaluate(*CLAMPED_POINT, Fz)
+        expected = hand_clamped_forces(PAC2002, Fz)
+    assert [float(part) for part in result[:3]] == pytest.approx(expected, rel=1e-12)

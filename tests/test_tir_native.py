@@ -15,18 +15,22 @@ from pathlib import Path
 import numpy as np
 import pytest
 from test_tir import (
+    CLAMPED_POINT,
     FILES,
     MALFORMED_CASES,
     MF61,
+    OVERFLOWING,
     PAC2002,
     SCALED,
     UNIT_VARIANTS,
+    hand_clamped_forces,
     line_index,
     replace_value,
     scaled_files,  # noqa: F401  (fixture)
     source_lines,
     write_lines,
     write_malformed,
+    write_overflowing,
     write_syntax_variants,
     write_unit_variant,
 )
@@ -164,6 +168,19 @@ def test_malformed_file_same_message(tir_check, tmp_path, case):
     assert native_warnings == []
 
 
+@pytest.mark.parametrize("name", sorted(OVERFLOWING))
+def test_overflowing_coefficients_same_message(tir_check, tmp_path, name):
+    """Issue 26 item 2: both readers accepted them; both refuse them now, with the same words."""
+    path, expected = write_overflowing(tmp_path, name)
+    with pytest.raises(TirError) as error:
+        read_tir(path)
+    assert str(error.value).startswith(expected)
+    assert load_one(tir_check, path) == (f"ERROR {error.value}", [])
+    (tmp_path / "accepted").mkdir()
+    accepted, _ = write_overflowing(tmp_path / "accepted", name, accepted=True)
+    assert load_one(tir_check, accepted)[0] == "OK"
+
+
 def test_missing_file_same_message(tir_check, tmp_path):
     path = str(tmp_path / "nowhere.tir")
     with pytest.raises(TirError) as error:
@@ -244,3 +261,26 @@ def test_syntax_variants(tir_check, tmp_path):
     with pytest.raises(TirError) as error:
         read_tir(path)
     assert load_one(tir_check, path)[0] == f"ERROR {error.value}"
+
+
+@pytest.mark.parametrize("name", sorted(UNIT_VARIANTS))
+@pytest.mark.parametrize("Fz", [40.0, 20000.0])
+def test_native_fmu_clamps_loads_in_other_units_like_the_library(built_fmus, tmp_path, name, Fz):
+    """Issue 28 item 3: the C reader converts FZMIN, FZMAX and FNOMIN too; the FMU's clamped forces
+    are the Python library's and the hand computation's (the N file at the range end, scaled by load)."""
+    from combined_slip.fmi.fmpy_tire import FmuTire
+
+    path, _ = write_unit_variant(tmp_path, name)
+    messages = []
+    tire = FmuTire(
+        built_fmus["native"],
+        {"tir_file": str(path)},
+        logger=lambda status, category, message: messages.append(message),
+    )
+    try:
+        tire.initialize(*CLAMPED_POINT[:2], CLAMPED_POINT[2], Fz)
+        forces = tire.get("Fx", "Fy", "Mz")
+    finally:
+        tire.close()
+    assert list(forces) == pytest.approx(hand_clamped_forces(PAC2002, Fz), rel=1e-9)
+    assert any("outside the load range" in message for message in messages), messages
