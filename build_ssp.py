@@ -28,7 +28,12 @@ def build_fmus(dist=DIST):
     """dist/PlanarVehicle.fmu and dist/VehicleDriver.fmu; returns {"vehicle": path, "driver": path}."""
     from build_native import build_unit
 
-    vehicle = ("vehicle/planar_vehicle.c", "vehicle/planar_vehicle.h")
+    vehicle = (
+        "vehicle/planar_vehicle.c",
+        "vehicle/planar_vehicle.h",
+        "vehicle/parameter_rules.c",
+        "vehicle/parameter_rules.h",
+    )
     return {
         "vehicle": build_unit(dist, VEHICLE, (*vehicle, "vehicle/vehicle_unit.c")),
         "driver": build_unit(

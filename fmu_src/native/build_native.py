@@ -31,7 +31,7 @@ sys.path.insert(0, str(NATIVE.parent))
 from platforms import HOST, compile_library, host_compiler, zig_version  # noqa: E402
 
 from combined_slip.fmi import cosim, interface  # noqa: E402
-from combined_slip.model.rules import Between, Bound, OneOf  # noqa: E402
+from combined_slip.model.rules import Between, Bound, Interval, OneOf  # noqa: E402
 
 GENERATED_HEADER = "fmi/variables.h"
 GENERATED_SOURCE = "fmi/variables.c"
@@ -123,6 +123,10 @@ def _rule_fields(variable, enumerations):
             _string_literal(rule.requirement),
         )
     if isinstance(rule, Between) and variable.kind == "Integer":
+        if (variable.min, variable.max) != (rule.low, rule.high):
+            raise ValueError(f"{variable.name}: declared [{variable.min}, {variable.max}], rule {rule}")
+        return "RULE_BETWEEN", "0.0", _string_literal(rule.requirement)
+    if isinstance(rule, Interval) and variable.kind == "Real":
         if (variable.min, variable.max) != (rule.low, rule.high):
             raise ValueError(f"{variable.name}: declared [{variable.min}, {variable.max}], rule {rule}")
         return "RULE_BETWEEN", "0.0", _string_literal(rule.requirement)

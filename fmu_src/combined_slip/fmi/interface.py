@@ -451,13 +451,20 @@ class Declaration:
     """One FMU's interface: its model name, description and variables (value reference = position).
 
     Units and types come from :data:`UNITS` and :data:`REAL_TYPES`; an FMU's
-    modelDescription lists those its variables use.
+    modelDescription lists those its variables use. ``feedthrough`` maps each
+    output to the inputs its value depends on directly in co-simulation (an
+    output set only in doStep depends on none), ``initial_dependencies`` each
+    output to the inputs and parameters it depends on when initialisation
+    ends; without them the description declares no dependencies, which means
+    every output depends on every input.
     """
 
     model_name: str
     description: str
     variables: tuple
     enumerations: dict
+    feedthrough: dict | None = None
+    initial_dependencies: dict | None = None
 
     def __post_init__(self):
         names = [variable.name for variable in self.variables]
@@ -662,17 +669,26 @@ def model_description(
     initial_unknowns = ElementTree.SubElement(structure, "InitialUnknowns")
     for variable in [*declaration.variables, *exchange_only]:
         index = {"index": str(references[variable.name] + 1)}
+        initial = {"index": index["index"]}
         if model_exchange:
-            known = sorted(references[name] + 1 for name in continuous_dependencies(variable))
-            index = {**index, "dependencies": " ".join(map(str, known))}
+            index = {**index, "dependencies": _indices(references, continuous_dependencies(variable))}
+        elif declaration.feedthrough is not None and variable.causality == "output":
+            index = {**index, "dependencies": _indices(references, declaration.feedthrough[variable.name])}
+        if declaration.initial_dependencies is not None and variable.causality == "output":
+            initial["dependencies"] = _indices(references, declaration.initial_dependencies[variable.name])
         if variable.causality == "output":
             ElementTree.SubElement(outputs, "Unknown", index)
         if variable in STATE_DERIVATIVES:
             ElementTree.SubElement(derivatives, "Unknown", index)
         if variable.causality in ("output", "local"):
-            ElementTree.SubElement(initial_unknowns, "Unknown", {"index": index["index"]})
+            ElementTree.SubElement(initial_unknowns, "Unknown", initial)
 
     return _pretty(root)
+
+
+def _indices(references, names):
+    """The dependencies attribute: the sorted 1-based indices of the variables ``names``."""
+    return " ".join(map(str, sorted(references[name] + 1 for name in names)))
 
 
 def _limit_text(variable, limit):

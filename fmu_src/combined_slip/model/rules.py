@@ -15,6 +15,8 @@ the same objects:
 ``OneOf(values)``         an enumeration parameter
 ``Between(low, high)``    an Integer that numbers a choice (the Enumerations'
                           Integer mirrors, ``tir_resource``)
+``Interval(low, high)``   a Real with a physical range on both sides (the
+                          vehicle's initial speed, a share in [0, 1])
 ========================  ===================================================
 
 This module imports nothing of the package, so that every layer can use it.
@@ -111,6 +113,36 @@ class Between:
     def declared_range(self):
         """The modelDescription ``min`` and ``max``."""
         return {"min": self.low, "max": self.high}
+
+
+@dataclass(frozen=True)
+class Interval:
+    """A real value that is finite and from ``low`` to ``high``, both included."""
+
+    low: float
+    high: float
+
+    @property
+    def requirement(self):
+        return f"must be finite and in [{self.low:g}, {self.high:g}]"
+
+    def holds(self, value):
+        """Whether ``value`` lies in the interval; NaN never does."""
+        return math.isfinite(value) and self.low <= value <= self.high
+
+    def problem(self, name, value):
+        """``"<name> = <value!r> must be finite and in [...]"`` if ``value`` is outside, else None."""
+        return None if self.holds(value) else f"{name} = {value!r} {self.requirement}"
+
+    def require(self, name, value):
+        """ValueError ``"<name> must be ..., got <value!r>"`` if ``value`` is outside."""
+        if not self.holds(value):
+            raise ValueError(f"{name} {self.requirement}, got {value!r}")
+
+    @property
+    def declared_range(self):
+        """The modelDescription ``min`` and ``max``."""
+        return {"min": float(self.low), "max": float(self.high)}
 
 
 POSITIVE = Bound(0.0, lower=True, closed=False)

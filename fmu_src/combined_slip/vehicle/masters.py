@@ -1,37 +1,76 @@
-"""Run the vehicle SSP with two independent co-simulation masters: fmpy and libcosim.
+"""Run the vehicle SSP with three co-simulation masters: fmpy, libcosim and one of our own.
 
     run_fmpy(ssp, stop_time, parameter_sets={"driver": "driver_locked.ssv"})
     run_libcosim(ssp, stop_time, parameter_sets={...})
+    run_jacobi(ssp, stop_time, parameter_sets={...}, timing="sum")
 
-Both return a :class:`Trajectory`: the time at the end of each step and the
+All return a :class:`Trajectory`: the time at the end of each step and the
 named signals (``"vehicle.vx"``, ``"tire_fl.Fx"``, ...) there.
 
-Both masters are fixed-step and Jacobi: every component steps from t to
-t + h with the inputs it got at t, then the outputs are passed on. They
-differ in how they start: libcosim passes the outputs of the end of
-initialisation to the connected inputs before the first step, fmpy starts
-every connector at 0. So their trajectories agree to rounding when nothing
-in the first step depends on those start values (a run that starts rolling
-straight with the brake ramping from zero) and otherwise differ by a
-one-step start transient (:func:`compare`).
+All are fixed-step and Jacobi: every component steps from t to t + h with
+the inputs it got at t, then the outputs are passed on. They differ in how
+they start and how they count time. libcosim passes the outputs of the end
+of initialisation to the connected inputs before the first step and counts
+time in integer nanoseconds; fmpy starts every connector at 0 and adds the
+step to its time. :func:`run_jacobi` starts as libcosim does, on fmpy's
+``FMU2Slave``, and counts time either way (``timing``), so that a test can
+hold the FMUs to giving the same trajectory in both. The trajectories of
+all agree to rounding when nothing in the first step depends on the start
+values (a run that starts rolling straight with the brake ramping from
+zero); fmpy's otherwise differs by a one-step start transient
+(:func:`compare`).
+
+Every master checks the parameter sets against the components' declared
+rules before it starts (:func:`parameter_set_problems`), and raises
+:class:`ParameterSetError` naming the component, the parameter and its
+value: libcosim's Python binding would otherwise abort the process on an
+FMU that fails to initialise. fmpy and :func:`run_jacobi` also raise the
+FMUs' own error messages (:class:`FmuError`) when a call fails later.
+libcosim's log goes to the console at the level the caller chooses
+(``log_level``, by default warnings), without its warnings that the tire's
+Enumerations are ignored: their Integer mirrors (``adhesion_code``, ...)
+stand in for them.
 
 ``parameter_sets`` names, per component (or "tires" for all four), ``.ssv``
 files in the archive's ``resources/`` applied on top of the ones the
-``.ssd`` binds. Neither master offers to choose among parameter sets
-(libcosimc has no call for it, fmpy applies none), so each is given them
+``.ssd`` binds. libcosim and :func:`run_jacobi` apply the bound ones
+themselves, fmpy none. Neither fmpy nor libcosim offers to choose among
+parameter sets (libcosimc has no call for it), so each is given them
 through its own API: fmpy as its ``parameter_set`` argument (with the bound
 sets, which it would otherwise ignore), libcosim as initial values.
 """
 
+import contextlib
+import ctypes
 import math
+import os
+import sys
+import tempfile
 import time as clock
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .system import TIRES
+from ..fmi import cosim, interface
+from . import interfaces
+from .system import COMPONENTS, TIRES
 
 NANOSECONDS = 1_000_000_000
+LOG_LEVELS = ("trace", "debug", "info", "warning", "error", "fatal")  # libcosim's, in its order
+# The tire's Enumerations libcosim ignores, each with an Integer mirror <name>_code that stands in for it.
+MIRRORED_ENUMERATIONS = tuple(
+    v.name
+    for v in interface.TIRE.variables
+    if v.kind == "Enumeration" and f"{v.name}_code" in interface.TIRE.by_name
+)
+
+
+class ParameterSetError(ValueError):
+    """Parameter sets that break the components' declared rules; the message names each culprit."""
+
+
+class FmuError(RuntimeError):
+    """An FMU call that failed, with the error messages the FMUs logged."""
 
 
 @dataclass
@@ -79,11 +118,85 @@ def _read_parameter_sets(ssp, parameter_sets):
     return values
 
 
+def _typed(kind, value):
+    """An .ssv value (read as text) as the number it holds."""
+    return int(value) if kind == "Integer" else float(value)
+
+
+def component_problems(component, values):
+    """The messages of the rules a component's parameter ``values`` ({name: value}) break; [] if none.
+
+    The rules are those the component's FMU declares and checks at initialisation
+    (:mod:`combined_slip.vehicle.interfaces`, and :func:`combined_slip.fmi.cosim.parameter_problems`
+    for a tire); parameters that ``values`` leaves out keep their declared start values.
+    """
+    declaration = COMPONENTS[component][1]
+    if declaration is interface.TIRE:
+        defaults = {v.name: v.start for v in declaration.variables if v.causality == "parameter"}
+        return cosim.parameter_problems(defaults | dict(values))
+    return [f"parameter {problem}" for problem in interfaces.parameter_problems(declaration, values)]
+
+
+def parameter_set_problems(ssp, parameter_sets=None):
+    """``"component: problem"`` for each rule broken by the bound and chosen parameter sets of ``ssp``."""
+    problems = []
+    for component, entries in _read_parameter_sets(ssp, parameter_sets).items():
+        values = {name: _typed(kind, value) for name, kind, value in entries}
+        problems.extend(f"{component}: {problem}" for problem in component_problems(component, values))
+    return problems
+
+
+def check_parameter_sets(ssp, parameter_sets=None):
+    """ParameterSetError listing :func:`parameter_set_problems`, if there are any."""
+    problems = parameter_set_problems(ssp, parameter_sets)
+    if problems:
+        raise ParameterSetError("; ".join(problems))
+
+
+def _logging_slave_class(messages):
+    """fmpy's FMU2Slave, with the instance's log messages appended to ``messages`` as (instance, text)."""
+    from fmpy.fmi2 import FMU2Slave
+
+    from ..fmi.fmpy_tire import logging_callbacks, release_logging_callbacks
+
+    class FMU2LoggingSlave(FMU2Slave):  # fmpy binds the C functions by the class name's FMU2 prefix
+        def instantiate(self, visible=False, callbacks=None, loggingOn=False):
+            name = self.instanceName
+
+            def log(status, category, message):
+                messages.append((name, status, message))
+
+            callbacks, self._logger = logging_callbacks(log)
+            super().instantiate(visible, callbacks, loggingOn)
+
+        def freeInstance(self):
+            super().freeInstance()
+            release_logging_callbacks(self._logger)
+
+    return FMU2LoggingSlave
+
+
+FMI2_ERROR = 3
+
+
+@contextlib.contextmanager
+def _fmu_errors(messages):
+    """An FMICallException raised as FmuError with the error messages the FMUs logged before it."""
+    from fmpy.fmi1 import FMICallException
+
+    try:
+        yield
+    except FMICallException as error:
+        logged = [f"{name}: {text}" for name, status, text in messages if status >= FMI2_ERROR]
+        raise FmuError("; ".join([str(error), *logged])) from None
+
+
 def run_fmpy(ssp, stop_time, step_size=1e-3, parameter_sets=None):
     """Simulate with ``fmpy.ssp.simulation.simulate_ssp``."""
-    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp import simulation
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
+    check_parameter_sets(ssp, parameter_sets)
     values = _read_parameter_sets(ssp, parameter_sets)
     parameters = ParameterSet(
         parameters=[
@@ -92,13 +205,59 @@ def run_fmpy(ssp, stop_time, step_size=1e-3, parameter_sets=None):
             for name, kind, value in entries
         ]
     )
+    messages = []
     start = clock.perf_counter()
-    rows = simulate_ssp(str(ssp), stop_time=stop_time, step_size=step_size, parameter_set=parameters)
+    # simulate_ssp instantiates its FMUs with fmpy's printing logger; ours keeps their messages.
+    original, simulation.FMU2Slave = simulation.FMU2Slave, _logging_slave_class(messages)
+    try:
+        with _fmu_errors(messages):
+            rows = simulation.simulate_ssp(
+                str(ssp), stop_time=stop_time, step_size=step_size, parameter_set=parameters
+            )
+    finally:
+        simulation.FMU2Slave = original
     wall = clock.perf_counter() - start
     # fmpy labels each row with the step's start time, but records the values at its end.
     time = np.arange(1, len(rows) + 1) * step_size
     signals = {name: np.asarray(rows[name], dtype=float) for name in rows.dtype.names if name != "time"}
     return Trajectory(time, signals, wall)
+
+
+def set_libcosim_log_level(level="warning"):
+    """Let libcosim print its messages of ``level`` (one of :data:`LOG_LEVELS`) and above only."""
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    if level not in LOG_LEVELS:
+        raise ValueError(f"log_level = {level!r} must be one of {list(LOG_LEVELS)}")
+    log_output_level(CosimLogLevel[level.upper()])
+
+
+def _ignored_mirrored_enumeration(line):
+    """Whether a libcosim log line warns that it ignores a tire Enumeration that has an Integer mirror."""
+    return "Enumeration variable type not supported" in line and any(
+        f"variable with name {name} will be ignored" in line for name in MIRRORED_ENUMERATIONS
+    )
+
+
+@contextlib.contextmanager
+def _console_without(unwanted):
+    """Run the block with the process's standard output (where libcosim logs) passed on without the lines
+    for which ``unwanted(line)`` is true."""
+    sys.stdout.flush()
+    libc = ctypes.CDLL(None)
+    saved = os.dup(1)
+    with tempfile.TemporaryFile() as captured:
+        os.dup2(captured.fileno(), 1)
+        try:
+            yield
+        finally:
+            libc.fflush(None)
+            os.dup2(saved, 1)
+            os.close(saved)
+            captured.seek(0)
+            lines = captured.read().decode(errors="replace").splitlines(True)
+            sys.stdout.write("".join(line for line in lines if not unwanted(line)))
+            sys.stdout.flush()
 
 
 def _libcosim_execution(ssp, step_size):
@@ -109,16 +268,22 @@ def _libcosim_execution(ssp, step_size):
     # libcosimpy takes the step in integer nanoseconds (a step in seconds would round to 0) and asserts
     # without the reason when loading fails.
     try:
-        return CosimExecution.from_ssp_file(str(ssp), step_size=round(step_size * NANOSECONDS))
+        with _console_without(_ignored_mirrored_enumeration):
+            return CosimExecution.from_ssp_file(str(ssp), step_size=round(step_size * NANOSECONDS))
     except AssertionError:
         raise RuntimeError(f"libcosim could not load {ssp}: {get_last_error_message()}") from None
 
 
-def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None):
-    """Simulate with libcosim's fixed-step algorithm; ``signals`` ("component.variable") to record."""
+def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None, log_level="warning"):
+    """Simulate with libcosim's fixed-step algorithm; ``signals`` ("component.variable") to record.
+
+    ``log_level`` is the least severe of libcosim's messages printed (:data:`LOG_LEVELS`).
+    """
     from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
     from libcosimpy.CosimObserver import CosimObserver
 
+    set_libcosim_log_level(log_level)
+    check_parameter_sets(ssp, parameter_sets)
     execution = _libcosim_execution(ssp, step_size)
     variables = {}
     for info in execution.slave_infos():
@@ -164,6 +329,101 @@ def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=No
     return Trajectory(time, recorded, wall)
 
 
+TIMINGS = ("count", "sum")
+
+
+def _step_times(steps, step_size, timing):
+    """The communication points t_0 .. t_steps: k·h ("count", as libcosim counts them in integer
+    nanoseconds) or the running sum of h ("sum", as fmpy and many simple masters do)."""
+    if timing == "count":
+        return [k * step_size for k in range(steps + 1)]
+    if timing != "sum":
+        raise ValueError(f"timing = {timing!r} must be one of {list(TIMINGS)}")
+    times = [0.0]
+    for _ in range(steps):
+        times.append(times[-1] + step_size)
+    return times
+
+
+def run_jacobi(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None, timing="count"):
+    """Simulate with a fixed-step Jacobi master of our own on fmpy's FMU2Slave.
+
+    It reads the components, connections and bound parameter sets from the
+    ``.ssd``, applies the bound sets and ``parameter_sets``, passes the outputs
+    of the end of initialisation on before the first step (as libcosim does)
+    and steps every component from t_k to t_k+1, with t_k counted as ``timing``
+    says: "count" (k·h; each step t_k+1 − t_k long, as libcosim's) or "sum"
+    (t += h; each step h long). ``signals`` ("component.variable", by default
+    every connected variable) are recorded at each step's end, the inputs as
+    the step used them.
+    """
+    from fmpy import extract, read_model_description
+    from fmpy.ssp.ssd import read_ssd
+
+    check_parameter_sets(ssp, parameter_sets)
+    ssd = read_ssd(str(ssp))
+    values = _read_parameter_sets(ssp, parameter_sets)
+    links = [(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections]
+    names = signals or sorted({f"{c}.{v}" for link in links for c, v in (link[:2], link[2:])})
+    messages = []
+    slave_class = _logging_slave_class(messages)
+    unpacked = tempfile.TemporaryDirectory()
+    slaves, references, kinds = {}, {}, {}
+    steps = round(stop_time / step_size)
+    times = _step_times(steps, step_size, timing)
+    recorded = {name: np.empty(steps) for name in names}
+    try:
+        with _fmu_errors(messages):
+            archive = extract(str(ssp), os.path.join(unpacked.name, "ssp"))
+            for element in ssd.system.elements:
+                fmu = os.path.join(archive, element.source)
+                description = read_model_description(fmu)
+                references[element.name] = {v.name: v.valueReference for v in description.modelVariables}
+                kinds[element.name] = {v.name: v.type for v in description.modelVariables}
+                slave = slave_class(
+                    guid=description.guid,
+                    unzipDirectory=extract(fmu, os.path.join(unpacked.name, element.name)),
+                    modelIdentifier=description.coSimulation.modelIdentifier,
+                    instanceName=element.name,
+                )
+                slave.instantiate()
+                slaves[element.name] = slave
+                slave.setupExperiment(startTime=0.0)
+                for name, kind, value in values[element.name]:
+                    reference = [references[element.name][name]]
+                    if kind == "Integer":
+                        slave.setInteger(reference, [int(value)])
+                    else:
+                        slave.setReal(reference, [float(value)])
+                slave.enterInitializationMode()
+                slave.exitInitializationMode()
+
+            def get(component, name):
+                return slaves[component].getReal([references[component][name]])[0]
+
+            def transfer():
+                passed = [(end, ev, get(start, sv)) for start, sv, end, ev in links]
+                for end, ev, value in passed:
+                    slaves[end].setReal([references[end][ev]], [value])
+
+            transfer()
+            start = clock.perf_counter()
+            for k in range(steps):
+                for slave in slaves.values():
+                    slave.doStep(times[k], times[k + 1] - times[k] if timing == "count" else step_size)
+                for name in names:
+                    component, variable = name.split(".", 1)
+                    recorded[name][k] = get(component, variable)
+                transfer()
+            wall = clock.perf_counter() - start
+    finally:
+        for slave in slaves.values():
+            slave.terminate()
+            slave.freeInstance()
+        unpacked.cleanup()
+    return Trajectory(np.array(times[1:]), recorded, wall)
+
+
 def _read_ssv_entries(ssp, name):
     from fmpy.ssp.ssd import read_ssv
 
@@ -176,10 +436,19 @@ def compare(first, second, names):
     return {name: float(np.max(np.abs(first[name][:count] - second[name][:count]))) for name in names}
 
 
+def path_length(trajectory, until=None):
+    """Length of the path of the centre of gravity from the start (the vehicle starts at the origin) to
+    step ``until`` (the last by default), the sum of the distances between the recorded positions."""
+    end = len(trajectory.time) if until is None else until + 1
+    x = np.concatenate(([0.0], trajectory["vehicle.x"][:end]))
+    y = np.concatenate(([0.0], trajectory["vehicle.y"][:end]))
+    return float(np.sum(np.hypot(np.diff(x), np.diff(y))))
+
+
 def stopping_distance(trajectory):
-    """Distance travelled until the speed first falls below 1 mm/s (math.inf if it never does)."""
+    """Path length travelled until the speed first falls below 1 mm/s (math.inf if it never does)."""
     speed = np.hypot(trajectory["vehicle.vx"], trajectory["vehicle.vy"])
     stopped = np.flatnonzero(speed < 1e-3)
     if not stopped.size:
         return math.inf
-    return float(np.hypot(trajectory["vehicle.x"][stopped[0]], trajectory["vehicle.y"][stopped[0]]))
+    return path_length(trajectory, int(stopped[0]))

@@ -39,6 +39,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from ..model.rules import NON_NEGATIVE, POSITIVE, Interval
+
 GRAVITY = 9.81  # m/s²
 WHEELS = ("fl", "fr", "rl", "rr")
 
@@ -71,32 +73,49 @@ class PlanarVehicle:
 STATE = ("x", "y", "yaw", "vx", "vy", "yaw_rate", "omega_fl", "omega_fr", "omega_rl", "omega_rr", "ax", "ay")
 
 
+# The rule of each parameter (combined_slip.model.rules), which the FMU declares and checks too.
+PARAMETER_RULES = {
+    "mass": POSITIVE,
+    "yaw_inertia": POSITIVE,
+    "cog_height": NON_NEGATIVE,
+    "cog_to_front_axle": POSITIVE,
+    "wheelbase": POSITIVE,
+    "track_front": POSITIVE,
+    "track_rear": POSITIVE,
+    "roll_stiffness_front": Interval(0.0, 1.0),
+    "wheel_inertia": POSITIVE,
+    "wheel_radius": POSITIVE,
+    "rolling_resistance": NON_NEGATIVE,
+    "wheel_slip_stiffness": NON_NEGATIVE,
+    "low_speed": POSITIVE,
+}
+# The start speed: a car driving forward, at most 360 km/h.
+INITIAL_SPEED_RULE = Interval(0.0, 100.0)
+
+
+def parameter_problems(vehicle):
+    """The messages of the parameters for which ``vehicle`` is undefined, in field order; [] if none.
+
+    Each parameter's own rule (:data:`PARAMETER_RULES`), then the one rule
+    that joins two: the centre of gravity lies inside the wheelbase.
+    """
+    problems = [
+        problem
+        for name, rule in PARAMETER_RULES.items()
+        if (problem := rule.problem(name, getattr(vehicle, name))) is not None
+    ]
+    if not problems and not vehicle.cog_to_front_axle < vehicle.wheelbase:
+        problems.append(
+            f"cog_to_front_axle = {vehicle.cog_to_front_axle!r} must be < wheelbase = {vehicle.wheelbase!r}"
+        )
+    return problems
+
+
 def check_parameters(vehicle):
     """A ValueError naming the first parameter for which the vehicle is undefined."""
-    for field in fields(vehicle):
-        value = getattr(vehicle, field.name)
-        if not math.isfinite(value):
-            raise ValueError(f"{field.name} = {value!r} is not finite")
-    positive = (
-        "mass",
-        "yaw_inertia",
-        "wheelbase",
-        "track_front",
-        "track_rear",
-        "wheel_inertia",
-        "wheel_radius",
-        "low_speed",
-    )
-    for name in positive:
-        if getattr(vehicle, name) <= 0.0:
-            raise ValueError(f"{name} = {getattr(vehicle, name)!r} must be > 0")
-    for name in ("cog_height", "rolling_resistance", "wheel_slip_stiffness"):
-        if getattr(vehicle, name) < 0.0:
-            raise ValueError(f"{name} = {getattr(vehicle, name)!r} must be >= 0")
-    if not 0.0 < vehicle.cog_to_front_axle < vehicle.wheelbase:
-        raise ValueError(f"cog_to_front_axle = {vehicle.cog_to_front_axle!r} must lie inside the wheelbase")
-    if not 0.0 <= vehicle.roll_stiffness_front <= 1.0:
-        raise ValueError(f"roll_stiffness_front = {vehicle.roll_stiffness_front!r} must lie in [0, 1]")
+    problems = parameter_problems(vehicle)
+    if problems:
+        raise ValueError(problems[0])
 
 
 def wheel_positions(vehicle):

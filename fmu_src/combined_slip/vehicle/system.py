@@ -104,7 +104,11 @@ _BRAKING = {
 }
 PARAMETER_SETS = {
     "tire_constant.ssv": ("tire", dict(_TIRE_MF)),
-    "tire_mf_185_80R14.ssv": ("tire", {"tir_resource": 2}),
+    # One per .tir file the tire FMU ships, chosen by its number.
+    **{
+        f"tire_{Path(name).stem}.ssv": ("tire", {"tir_resource": number})
+        for number, name in enumerate(interface.TIR_RESOURCES, start=1)
+    },
     "variant_default.ssv": (
         "tire",
         {"adhesion_code": 1, "sliding_code": 3, "friction_code": 1, "combination_code": 1},
@@ -164,7 +168,11 @@ MANOEUVRES = {
     "lane_change": ({"vehicle": "vehicle_60kmh.ssv", "driver": "driver_lane_change.ssv"}, 5.0),
     "lane_change_limit": ({"vehicle": "vehicle_100kmh.ssv", "driver": "driver_lane_change_limit.ssv"}, 3.0),
 }
-TIRE_SETUPS = {"constant": "tire_constant.ssv", "mf_185_80R14": "tire_mf_185_80R14.ssv"}
+# The constant-coefficient tire, and each shipped .tir file by its stem ("mf_185_80R14", ...).
+TIRE_SETUPS = {
+    "constant": "tire_constant.ssv",
+    **{Path(name).stem: f"tire_{Path(name).stem}.ssv" for name in interface.TIR_RESOURCES},
+}
 VARIANTS = {
     "default": "variant_default.ssv",
     "region": "variant_region.ssv",
@@ -172,10 +180,23 @@ VARIANTS = {
 }
 
 
+def _choose(kind, name, choices):
+    """``choices[name]``; a ValueError that lists the valid names if there is no such entry."""
+    if name not in choices:
+        raise ValueError(f"no {kind} {name!r}; choose one of {', '.join(map(repr, choices))}")
+    return choices[name]
+
+
 def manoeuvre_sets(manoeuvre, tire="constant", variant="default"):
-    """(parameter_sets, stop time) of a manoeuvre on a tire setup and variant."""
-    sets, stop_time = MANOEUVRES[manoeuvre]
-    return {**sets, "tires": [TIRE_SETUPS[tire], VARIANTS[variant]]}, stop_time
+    """(parameter_sets, stop time) of a manoeuvre on a tire setup and variant.
+
+    ``tire`` is a key of :data:`TIRE_SETUPS`: "constant" or a shipped ``.tir``
+    file, by its name ("mf_185_80R14.tir") or its stem ("mf_185_80R14").
+    An unknown name raises a ValueError that lists the valid ones.
+    """
+    sets, stop_time = _choose("manoeuvre", manoeuvre, MANOEUVRES)
+    tires = TIRE_SETUPS | {f"{stem}.tir": name for stem, name in TIRE_SETUPS.items() if stem != "constant"}
+    return {**sets, "tires": [_choose("tire", tire, tires), _choose("variant", variant, VARIANTS)]}, stop_time
 
 
 # The parameter sets the .ssd binds: the default run.

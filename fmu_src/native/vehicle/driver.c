@@ -2,80 +2,17 @@
 #include "vehicle/driver.h"
 
 #include <math.h>
-#include <stdio.h>
 
 static double clip(double value, double low, double high) { return fmin(fmax(value, low), high); }
 
-typedef struct {
-    const char *name;
-    double value;
-} Named;
+/* The fraction of a step by which the driver's time may fall short of an instant and still have reached
+ * it. The time is the sum of the master's steps: a master that adds h at every step is a few ulps below
+ * k*h after k steps (3.9999999999996705 after 4000 steps of 1 ms), one that counts the time in integers
+ * is on it, and both must see an instant on the step grid on the same step. */
+#define TIME_TOLERANCE 1e-3
 
-/* The first entry of ``named`` that is not finite or, with ``low`` = 0 or 1, not >= 0 or > 0. */
-static const Named *first_invalid(const Named *named, size_t count, int low)
-{
-    for (size_t i = 0; i < count; i++) {
-        double value = named[i].value;
-        if (!isfinite(value) || (low == 0 && value < 0.0) || (low == 1 && value <= 0.0))
-            return &named[i];
-    }
-    return NULL;
-}
-
-int driver_check(const Driver *d, char *message, size_t message_size)
-{
-    const Named finite[] = {
-        {"steer_angle", d->steer_angle},
-        {"lane_offset", d->lane_offset},
-        {"lane_change_start", d->lane_change_start},
-        {"brake_start", d->brake_start},
-    };
-    const Named non_negative[] = {
-        {"target_speed", d->target_speed},           {"speed_gain", d->speed_gain},
-        {"max_drive_torque", d->max_drive_torque},   {"brake_torque_front", d->brake_torque_front},
-        {"brake_torque_rear", d->brake_torque_rear}, {"abs_target_slip", d->abs_target_slip},
-        {"abs_min_speed", d->abs_min_speed},
-    };
-    const Named positive[] = {
-        {"steer_ramp_time", d->steer_ramp_time},
-        {"path_radius", d->path_radius},
-        {"lane_change_length", d->lane_change_length},
-        {"preview_time", d->preview_time},
-        {"min_preview", d->min_preview},
-        {"max_steer", d->max_steer},
-        {"brake_rise_time", d->brake_rise_time},
-        {"abs_apply_rate", d->abs_apply_rate},
-        {"abs_release_rate", d->abs_release_rate},
-        {"wheelbase", d->wheelbase},
-    };
-    const Named *bad;
-    if ((bad = first_invalid(finite, sizeof finite / sizeof finite[0], -1))) {
-        snprintf(message, message_size, "%s = %.17g must be finite", bad->name, bad->value);
-        return -1;
-    }
-    if ((bad = first_invalid(non_negative, sizeof non_negative / sizeof non_negative[0], 0))) {
-        snprintf(message, message_size, "%s = %.17g must be finite and >= 0", bad->name, bad->value);
-        return -1;
-    }
-    if ((bad = first_invalid(positive, sizeof positive / sizeof positive[0], 1))) {
-        snprintf(message, message_size, "%s = %.17g must be finite and > 0", bad->name, bad->value);
-        return -1;
-    }
-    if (d->steer_mode < STEER_OPEN_LOOP || d->steer_mode > STEER_LANE_CHANGE) {
-        snprintf(message, message_size, "steer_mode = %d must be 0, 1 or 2", d->steer_mode);
-        return -1;
-    }
-    if (d->abs != 0 && d->abs != 1) {
-        snprintf(message, message_size, "abs = %d must be 0 or 1", d->abs);
-        return -1;
-    }
-    if (d->hold_steer_when_braking != 0 && d->hold_steer_when_braking != 1) {
-        snprintf(message, message_size, "hold_steer_when_braking = %d must be 0 or 1",
-                 d->hold_steer_when_braking);
-        return -1;
-    }
-    return 0;
-}
+/* Whether the time t at the end of a step of h has reached the instant ``at``. */
+static int reached(double t, double at, double h) { return t >= at - TIME_TOLERANCE * h; }
 
 /* The lane change's lateral offset at ground x: a quintic from 0 to lane_offset, flat at both ends. */
 static double lane_change_y(const Driver *d, double x)
@@ -105,14 +42,15 @@ static double pursuit(const Driver *d, const DriverInputs *in)
 void driver_step(const Driver *d, DriverState *s, double h, const DriverInputs *in)
 {
     double t = s->time + h;
-    int braking = (d->brake_torque_front > 0.0 || d->brake_torque_rear > 0.0) && t >= d->brake_start;
+    int braking =
+        (d->brake_torque_front > 0.0 || d->brake_torque_rear > 0.0) && reached(t, d->brake_start, h);
 
     if (braking && d->hold_steer_when_braking && !s->steer_held)
         s->steer_held = 1, s->held_steer = s->steer;
     if (s->steer_held)
         s->steer = s->held_steer;
     else if (d->steer_mode == STEER_OPEN_LOOP)
-        s->steer = d->steer_angle * fmin(t / d->steer_ramp_time, 1.0);
+        s->steer = d->steer_angle * clip(t / d->steer_ramp_time, 0.0, 1.0);
     else
         s->steer = pursuit(d, in);
     s->steer = clip(s->steer, -d->max_steer, d->max_steer);
@@ -120,7 +58,7 @@ void driver_step(const Driver *d, DriverState *s, double h, const DriverInputs *
     double drive = 0.0;
     if (d->target_speed > 0.0 && !braking)
         drive = clip(d->speed_gain * (d->target_speed - in->vx), 0.0, d->max_drive_torque);
-    double ramp = braking ? fmin((t - d->brake_start) / d->brake_rise_time, 1.0) : 0.0;
+    double ramp = braking ? clip((t - d->brake_start) / d->brake_rise_time, 0.0, 1.0) : 0.0;
     for (int i = 0; i < WHEEL_COUNT; i++) {
         double demand = ramp * (i < 2 ? d->brake_torque_front : d->brake_torque_rear);
         s->drive_torque[i] = i < 2 ? drive : 0.0;

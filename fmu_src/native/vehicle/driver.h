@@ -3,8 +3,6 @@
 #ifndef COMBINED_SLIP_DRIVER_H
 #define COMBINED_SLIP_DRIVER_H
 
-#include <stddef.h>
-
 #include "vehicle/planar_vehicle.h"
 
 enum { STEER_OPEN_LOOP = 0, STEER_CIRCLE = 1, STEER_LANE_CHANGE = 2 };
@@ -34,8 +32,6 @@ typedef struct {
     double drive_torque[WHEEL_COUNT], brake_torque[WHEEL_COUNT];
 } DriverState;
 
-/* 0, or -1 with the reason (naming the parameter and its value) in ``message``. */
-int driver_check(const Driver *driver, char *message, size_t message_size);
 /* One step of h: the outputs at the step's end, from the inputs at its start. */
 void driver_step(const Driver *driver, DriverState *state, double h, const DriverInputs *inputs);
 

@@ -6,6 +6,7 @@
 
 #include "fmi/unit.h"
 #include "vehicle/driver.h"
+#include "vehicle/parameter_rules.h"
 
 static const ValueReference LAMBDA[WHEEL_COUNT] = {VR_lambda_fl, VR_lambda_fr, VR_lambda_rl, VR_lambda_rr};
 static const ValueReference DRIVE[WHEEL_COUNT] = {VR_drive_torque_fl, VR_drive_torque_fr, VR_drive_torque_rl,
@@ -116,11 +117,11 @@ static void write_outputs(Unit *unit)
 UnitStatus unit_initialize(Unit *unit)
 {
     char message[256];
-    unit->driver = parameters(&unit->values);
-    if (driver_check(&unit->driver, message, sizeof message)) {
+    if (parameter_rules_check(unit->values.real, unit->values.integer, message, sizeof message)) {
         unit->log(unit->log_context, UNIT_ERROR, message);
         return UNIT_ERROR;
     }
+    unit->driver = parameters(&unit->values);
     memset(&unit->values.state, 0, sizeof unit->values.state);
     unit->values.initialized = 1;
     write_outputs(unit);

@@ -4,64 +4,13 @@
 #include <math.h>
 #include <stdio.h>
 
-typedef struct {
-    const char *name;
-    double value;
-} Named;
-
-static int fail(char *message, size_t size, const char *name, double value, const char *rule)
-{
-    snprintf(message, size, "%s = %.17g %s", name, value, rule);
-    return -1;
-}
-
 int planar_vehicle_check(const PlanarVehicle *v, char *message, size_t message_size)
 {
-    const Named all[] = {
-        {"mass", v->mass},
-        {"yaw_inertia", v->yaw_inertia},
-        {"cog_height", v->cog_height},
-        {"cog_to_front_axle", v->cog_to_front_axle},
-        {"wheelbase", v->wheelbase},
-        {"track_front", v->track_front},
-        {"track_rear", v->track_rear},
-        {"roll_stiffness_front", v->roll_stiffness_front},
-        {"wheel_inertia", v->wheel_inertia},
-        {"wheel_radius", v->wheel_radius},
-        {"rolling_resistance", v->rolling_resistance},
-        {"wheel_slip_stiffness", v->wheel_slip_stiffness},
-        {"low_speed", v->low_speed},
-    };
-    const Named positive[] = {
-        {"mass", v->mass},
-        {"yaw_inertia", v->yaw_inertia},
-        {"wheelbase", v->wheelbase},
-        {"track_front", v->track_front},
-        {"track_rear", v->track_rear},
-        {"wheel_inertia", v->wheel_inertia},
-        {"wheel_radius", v->wheel_radius},
-        {"low_speed", v->low_speed},
-    };
-    const Named non_negative[] = {
-        {"cog_height", v->cog_height},
-        {"rolling_resistance", v->rolling_resistance},
-        {"wheel_slip_stiffness", v->wheel_slip_stiffness},
-    };
-    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
-        if (!isfinite(all[i].value))
-            return fail(message, message_size, all[i].name, all[i].value, "is not finite");
-    for (size_t i = 0; i < sizeof positive / sizeof positive[0]; i++)
-        if (positive[i].value <= 0.0)
-            return fail(message, message_size, positive[i].name, positive[i].value, "must be > 0");
-    for (size_t i = 0; i < sizeof non_negative / sizeof non_negative[0]; i++)
-        if (non_negative[i].value < 0.0)
-            return fail(message, message_size, non_negative[i].name, non_negative[i].value, "must be >= 0");
-    if (!(0.0 < v->cog_to_front_axle && v->cog_to_front_axle < v->wheelbase))
-        return fail(message, message_size, "cog_to_front_axle", v->cog_to_front_axle,
-                    "must lie inside the wheelbase");
-    if (!(0.0 <= v->roll_stiffness_front && v->roll_stiffness_front <= 1.0))
-        return fail(message, message_size, "roll_stiffness_front", v->roll_stiffness_front,
-                    "must lie in [0, 1]");
+    if (!(v->cog_to_front_axle < v->wheelbase)) {
+        snprintf(message, message_size, "parameter cog_to_front_axle = %.17g must be < wheelbase = %.17g",
+                 v->cog_to_front_axle, v->wheelbase);
+        return -1;
+    }
     return 0;
 }
 

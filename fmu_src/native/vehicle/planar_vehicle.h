@@ -34,7 +34,8 @@ typedef struct {
     double lambda[WHEEL_COUNT], alpha[WHEEL_COUNT], v[WHEEL_COUNT], Fz[WHEEL_COUNT];
 } TireInputs;
 
-/* 0, or -1 with the reason (naming the parameter and its value) in ``message``. */
+/* The rule that joins two parameters, which the declared per-parameter rules (checked first) cannot
+ * state: the centre of gravity lies inside the wheelbase. 0, or -1 with the reason in ``message``. */
 int planar_vehicle_check(const PlanarVehicle *vehicle, char *message, size_t message_size);
 void planar_vehicle_initial_state(const PlanarVehicle *vehicle, double speed, VehicleState *state);
 void planar_vehicle_normal_loads(const PlanarVehicle *vehicle, double ax, double ay, double Fz[WHEEL_COUNT]);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "fmi/unit.h"
+#include "vehicle/parameter_rules.h"
 #include "vehicle/planar_vehicle.h"
 
 static const ValueReference DRIVE[WHEEL_COUNT] = {VR_drive_torque_fl, VR_drive_torque_fr, VR_drive_torque_rl,
@@ -128,17 +129,13 @@ static void write_outputs(Unit *unit)
 UnitStatus unit_initialize(Unit *unit)
 {
     char message[256];
-    double speed = unit->values.real[VR_initial_speed];
     unit->vehicle = parameters(unit->values.real);
-    if (planar_vehicle_check(&unit->vehicle, message, sizeof message)) {
+    if (parameter_rules_check(unit->values.real, NULL, message, sizeof message)
+        || planar_vehicle_check(&unit->vehicle, message, sizeof message)) {
         unit->log(unit->log_context, UNIT_ERROR, message);
         return UNIT_ERROR;
     }
-    if (!isfinite(speed)) {
-        report(unit, UNIT_ERROR, "%s = %.17g %s", "initial_speed", speed, "is not finite");
-        return UNIT_ERROR;
-    }
-    planar_vehicle_initial_state(&unit->vehicle, speed, &unit->values.state);
+    planar_vehicle_initial_state(&unit->vehicle, unit->values.real[VR_initial_speed], &unit->values.state);
     unit->values.initialized = 1;
     write_outputs(unit);
     return UNIT_OK;
