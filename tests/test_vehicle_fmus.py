@@ -253,3 +253,143 @@ def test_cycles_in_a_c_host_leak_nothing_under_valgrind(vehicle_fmus, kind, tmp_
     )
     assert done.returncode == 0, done.stderr[-4000:]
     assert done.stdout.strip() == "100 cycles"
+
+
+def _violations(variable):
+    """Values that break a parameter's declared rule: past each finite bound, and NaN and inf for a Real."""
+    rule = variable.rule
+    if variable.kind == "Integer":
+        return [rule.low - 1, rule.high + 1]
+    if hasattr(rule, "bound"):
+        past = rule.bound - 1.0 if rule.lower else rule.bound + 1.0
+        return [past, math.nan, math.inf] + ([] if rule.closed else [rule.bound])
+    return [rule.low - 1.0, rule.high + 1.0, math.nan]
+
+
+@pytest.mark.parametrize("kind, declaration", [("vehicle", VEHICLE), ("driver", DRIVER)])
+def test_every_parameter_outside_its_rule_fails_initialisation_naming_it(vehicle_fmus, kind, declaration):
+    """The C check is generated from the declared rules: each violation is refused with the name and value."""
+    for variable in (v for v in declaration.variables if v.causality == "parameter"):
+        for value in _violations(variable):
+            slave = Slave(vehicle_fmus[kind])
+            try:
+                with pytest.raises(FMICallException):
+                    slave.initialize(**{variable.name: value})
+                errors = [message for status, message in slave.messages if status == FMI_ERROR]
+                assert any(f"parameter {variable.name} = " in message for message in errors), (
+                    variable,
+                    value,
+                )
+            finally:
+                slave.close()
+
+
+@pytest.mark.parametrize("speed", [-30.0, 1e300])
+def test_the_vehicle_refuses_an_initial_speed_outside_its_range(vehicle_fmus, speed):
+    slave = Slave(vehicle_fmus["vehicle"])
+    try:
+        with pytest.raises(FMICallException):
+            slave.initialize(initial_speed=speed)
+        assert any(
+            f"parameter initial_speed = {speed:g}" in message and "must be finite and in [0, 100]" in message
+            for status, message in slave.messages
+            if status == FMI_ERROR
+        )
+    finally:
+        slave.close()
+
+
+# ---- The driver's time thresholds and the ABS rates (issue 28, item 5; issue 25, item 1) ----
+
+H = 1e-3
+
+
+def _drive(slave, steps, timing, slips=None):
+    """Step the driver ``steps`` times of H, with its time counted (k·H) or summed; the outputs after each."""
+    names = ["steer", "drive_torque_fl", "brake_torque_fl", "brake_torque_rl"]
+    rows, time = [], 0.0
+    for k in range(steps):
+        if slips is not None:
+            slave.set(lambda_fl=slips[k])
+        start, end = (k * H, (k + 1) * H) if timing == "count" else (time, time + H)
+        slave.slave.doStep(start, end - start if timing == "count" else H)
+        time = end
+        rows.append(slave.get(*names))
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("timing", ["count", "sum"])
+def test_time_thresholds_between_steps_act_on_the_first_step_that_ends_past_them(vehicle_fmus, timing):
+    """brake_start, the brake ramp and the steer ramp at instants off the step grid (0.2003 s, 15.5 ms,
+    50.7 ms) in a master that counts its time and in one that sums it."""
+    brake_start, rise, steer_ramp = 0.2003, 0.0155, 0.0507
+    slave = Slave(vehicle_fmus["driver"])
+    try:
+        slave.initialize(
+            steer_angle=0.1,
+            steer_ramp_time=steer_ramp,
+            hold_steer_when_braking=1,
+            target_speed=30.0,
+            brake_start=brake_start,
+            brake_torque_front=2000.0,
+            brake_torque_rear=1000.0,
+            brake_rise_time=rise,
+        )
+        slave.set(vx=20.0)
+        rows = _drive(slave, 300, timing)
+    finally:
+        slave.close()
+    t = np.arange(1, 301) * H
+    braking = t >= brake_start
+    assert t[braking][0] == pytest.approx(0.201)
+    np.testing.assert_allclose(rows[:, 0], 0.1 * np.minimum(t / steer_ramp, 1.0), rtol=1e-12, atol=0.0)
+    assert np.all(rows[~braking, 1] > 0.0) and np.all(rows[braking, 1] == 0.0)  # the drive stops
+    ramp = np.clip((t - brake_start) / rise, 0.0, 1.0) * braking
+    np.testing.assert_allclose(rows[:, 2], 2000.0 * ramp, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(rows[:, 3], 1000.0 * ramp, rtol=1e-9, atol=1e-9)
+    assert rows[braking, 2][:16].tolist()[-1] == 2000.0  # full demand 16 steps in: 0.2163 > 0.2003 + 0.0155
+
+
+@pytest.mark.parametrize("timing", ["count", "sum"])
+def test_brake_start_on_the_step_grid_brakes_on_that_step_in_every_master(vehicle_fmus, timing):
+    """4.0 s after 4000 steps of 1 ms: a summing master is at 3.9999999999996705, and brakes there too."""
+    slave = Slave(vehicle_fmus["driver"])
+    try:
+        slave.initialize(target_speed=30.0, brake_start=4.0, brake_torque_front=1000.0, brake_rise_time=0.01)
+        slave.set(vx=20.0)
+        rows = _drive(slave, 4002, timing)
+    finally:
+        slave.close()
+    assert rows[3998, 1] > 0.0 and rows[3999, 1] == 0.0  # the step ending at 4.0 is the first braking one
+    np.testing.assert_allclose(rows[3999:, 2], [0.0, 100.0, 200.0], rtol=1e-9, atol=1e-9)
+
+
+def test_the_abs_releases_and_applies_at_its_declared_rates(vehicle_fmus):
+    """A slip trace above and below the target: the torque falls by abs_release_rate·h and rises by
+    abs_apply_rate·h each step, within [0, demand]."""
+    apply_rate, release_rate, target, demand = 12000.0, 45000.0, 0.12, 1500.0
+    slips = [0.05] * 150 + [0.3] * 40 + [0.1] * 30 + [0.5] * 60 + [0.0] * 20
+    slave = Slave(vehicle_fmus["driver"])
+    try:
+        slave.initialize(
+            brake_start=0.0,
+            brake_torque_front=demand,
+            brake_rise_time=1e-6,
+            abs=1,
+            abs_target_slip=target,
+            abs_apply_rate=apply_rate,
+            abs_release_rate=release_rate,
+        )
+        slave.set(vx=20.0)
+        rows = _drive(slave, len(slips), "count", slips)
+    finally:
+        slave.close()
+    expected, torque = [], 0.0
+    for slip in slips:  # each step reads the slip set before it
+        rate = -release_rate if slip > target else apply_rate
+        torque = min(max(torque + rate * H, 0.0), demand)
+        expected.append(torque)
+    np.testing.assert_allclose(rows[:, 2], expected, rtol=1e-12, atol=1e-9)
+    steps = np.diff(rows[:, 2])
+    assert np.isclose(steps, apply_rate * H).any() and np.isclose(steps, -release_rate * H).any()
+    assert rows[:, 2].max() == demand and rows[:, 2].min() == 0.0  # both ends of the clip reached

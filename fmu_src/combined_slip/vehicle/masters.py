@@ -398,23 +398,43 @@ def run_jacobi(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None
                 slave.enterInitializationMode()
                 slave.exitInitializationMode()
 
-            def get(component, name):
-                return slaves[component].getReal([references[component][name]])[0]
+            # Per component, the value references read at each step's end: the recorded signals and the
+            # starts of the connections, and where each connection's value goes.
+            read = {name: [] for name in slaves}
+            for name in names:
+                component, variable = name.split(".", 1)
+                read[component].append(references[component][variable])
+            recorded_at = []
+            for name in names:
+                component, variable = name.split(".", 1)
+                recorded_at.append((name, component, read[component].index(references[component][variable])))
+            sources, targets = [], {name: ([], []) for name in slaves}
+            for start_component, start_variable, end_component, end_variable in links:
+                reference = references[start_component][start_variable]
+                if reference not in read[start_component]:
+                    read[start_component].append(reference)
+                sources.append((start_component, read[start_component].index(reference)))
+                targets[end_component][0].append(references[end_component][end_variable])
+                targets[end_component][1].append(len(sources) - 1)
 
-            def transfer():
-                passed = [(end, ev, get(start, sv)) for start, sv, end, ev in links]
-                for end, ev, value in passed:
-                    slaves[end].setReal([references[end][ev]], [value])
+            def transfer(values):
+                for component, (vrs, positions) in targets.items():
+                    if vrs:
+                        passed = [values[sources[i][0]][sources[i][1]] for i in positions]
+                        slaves[component].setReal(vrs, passed)
 
-            transfer()
+            def read_all():
+                return {name: slaves[name].getReal(vrs) if vrs else [] for name, vrs in read.items()}
+
+            transfer(read_all())
             start = clock.perf_counter()
             for k in range(steps):
                 for slave in slaves.values():
                     slave.doStep(times[k], times[k + 1] - times[k] if timing == "count" else step_size)
-                for name in names:
-                    component, variable = name.split(".", 1)
-                    recorded[name][k] = get(component, variable)
-                transfer()
+                values = read_all()
+                for name, component, position in recorded_at:
+                    recorded[name][k] = values[component][position]
+                transfer(values)
             wall = clock.perf_counter() - start
     finally:
         for slave in slaves.values():
