@@ -143,18 +143,18 @@
     <Float64 name="der(alpha_relaxed)" valueReference="51" description="v (alpha - alpha')/relaxation_length_y by (11); 0 when relaxation_length_y = 0" causality="local" variability="continuous" initial="calculated" declaredType="AngularVelocity" derivative="49"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="4"/>
-    <Output valueReference="5"/>
-    <Output valueReference="6"/>
-    <Output valueReference="7"/>
-    <Output valueReference="8"/>
-    <Output valueReference="9"/>
-    <Output valueReference="10"/>
-    <Output valueReference="11"/>
-    <Output valueReference="12"/>
-    <Output valueReference="13"/>
-    <ContinuousStateDerivative valueReference="50"/>
-    <ContinuousStateDerivative valueReference="51"/>
+    <Output valueReference="4" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="5" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="6" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="7" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="8" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="9" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="10" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="11" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="12" dependencies="0 1 2 3 48 49"/>
+    <Output valueReference="13" dependencies="0 1 2 3 48 49"/>
+    <ContinuousStateDerivative valueReference="50" dependencies="0 2 48"/>
+    <ContinuousStateDerivative valueReference="51" dependencies="1 2 49"/>
     <InitialUnknown valueReference="4"/>
     <InitialUnknown valueReference="5"/>
     <InitialUnknown valueReference="6"/>

@@ -328,3 +328,23 @@ def test_braking_in_a_turn_stops_after_the_distance_it_drove(ssp):
     driven = float(np.sum(np.hypot(run["vehicle.vx"], run["vehicle.vy"])[: stopped + 1]) * system.STEP_SIZE)
     assert distance == pytest.approx(driven, rel=1e-3)
     assert distance > np.hypot(run["vehicle.x"][stopped], run["vehicle.y"][stopped]) + 1.0
+
+
+def test_the_tire_descriptions_declare_their_dependencies():
+    """Co-simulation only (pythonfmu): outputs set in doStep, so none; Model Exchange (FMI 2.0 and 3.0):
+    every input and both lagged slips."""
+    from xml.etree import ElementTree
+
+    import build_fmu
+
+    inputs = [v.name for v in interface.VARIABLES if v.causality == "input"]
+    states = [v.name for v in interface.CONTINUOUS_STATES]
+    cosimulation = ElementTree.fromstring(build_fmu.python_description())
+    assert [u.get("dependencies") for u in cosimulation.find("ModelStructure/Outputs")] == [""] * 10
+    exchange = interface.model_description("X", "test", False, model_exchange=True)
+    for dependencies in _direct_dependencies(exchange.encode()).values():
+        assert dependencies == inputs
+    fmi3 = ElementTree.fromstring(build_fmu.fmi3_description())
+    expected = " ".join(str(interface.FMI3_VALUE_REFERENCE[name]) for name in inputs + states)
+    outputs = fmi3.findall("ModelStructure/Output")
+    assert len(outputs) == 10 and all(o.get("dependencies") == expected for o in outputs)

@@ -490,7 +490,15 @@ class Declaration:
         return {name: value for name, value in UNITS.items() if name in used}
 
 
-TIRE = Declaration(MODEL_NAME, DESCRIPTION, tuple(VARIABLES), ENUMERATIONS)
+# In co-simulation the tire's outputs are computed in doStep only, from the inputs set before it; in Model
+# Exchange they follow the inputs and states at once (continuous_dependencies).
+TIRE = Declaration(
+    MODEL_NAME,
+    DESCRIPTION,
+    tuple(VARIABLES),
+    ENUMERATIONS,
+    feedthrough={v.name: () for v in VARIABLES if v.causality == "output"},
+)
 
 
 def enumeration_value(enumeration, item):
@@ -837,10 +845,14 @@ def model_description_3(model_identifier, generation_tool):
     outputs = [FMI3_VALUE_REFERENCE[v.name] for v in VARIABLES if v.causality == "output"]
     states = [FMI3_VALUE_REFERENCE[v.name] for v in CONTINUOUS_STATES]
     derivatives = [FMI3_VALUE_REFERENCE[v.name] for v in STATE_DERIVATIVES]
-    for reference in outputs:
-        ElementTree.SubElement(structure, "Output", {"valueReference": str(reference)})
-    for reference in derivatives:
-        ElementTree.SubElement(structure, "ContinuousStateDerivative", {"valueReference": str(reference)})
+    by_reference = {FMI3_VALUE_REFERENCE[v.name]: v for v in FMI3_VARIABLES}
+    for element, references in (("Output", outputs), ("ContinuousStateDerivative", derivatives)):
+        for reference in references:
+            known = sorted(
+                FMI3_VALUE_REFERENCE[name] for name in continuous_dependencies(by_reference[reference])
+            )
+            attributes = {"valueReference": str(reference), "dependencies": " ".join(map(str, known))}
+            ElementTree.SubElement(structure, element, attributes)
     for reference in outputs + states + derivatives:
         ElementTree.SubElement(structure, "InitialUnknown", {"valueReference": str(reference)})
     return _pretty(root)
