@@ -56,6 +56,7 @@ from . import interfaces
 from .system import COMPONENTS, TIRES
 
 NANOSECONDS = 1_000_000_000
+FMI2_WARNING, FMI2_ERROR = 1, 3  # fmi2Status
 LOG_LEVELS = ("trace", "debug", "info", "warning", "error", "fatal")  # libcosim's, in its order
 # The tire's Enumerations libcosim ignores, each with an Integer mirror <name>_code that stands in for it.
 MIRRORED_ENUMERATIONS = tuple(
@@ -154,7 +155,8 @@ def check_parameter_sets(ssp, parameter_sets=None):
 
 
 def _logging_slave_class(messages):
-    """fmpy's FMU2Slave, with the instance's log messages appended to ``messages`` as (instance, text)."""
+    """fmpy's FMU2Slave, with the instance's log messages appended to ``messages`` as (instance, status,
+    text), and those of a warning or worse printed to stderr, as fmpy's own logger would."""
     from fmpy.fmi2 import FMU2Slave
 
     from ..fmi.fmpy_tire import logging_callbacks, release_logging_callbacks
@@ -165,6 +167,8 @@ def _logging_slave_class(messages):
 
             def log(status, category, message):
                 messages.append((name, status, message))
+                if status >= FMI2_WARNING:
+                    print(f"[{name}] {category}: {message}", file=sys.stderr)
 
             callbacks, self._logger = logging_callbacks(log)
             super().instantiate(visible, callbacks, loggingOn)
@@ -174,9 +178,6 @@ def _logging_slave_class(messages):
             release_logging_callbacks(self._logger)
 
     return FMU2LoggingSlave
-
-
-FMI2_ERROR = 3
 
 
 @contextlib.contextmanager
@@ -345,6 +346,66 @@ def _step_times(steps, step_size, timing):
     return times
 
 
+def _instantiated(slave_class, fmu, folder, name, entries):
+    """An initialised FMU2Slave of ``fmu`` named ``name`` with the parameters ``entries`` set, and its
+    value references by variable name."""
+    from fmpy import extract, read_model_description
+
+    description = read_model_description(fmu)
+    references = {v.name: v.valueReference for v in description.modelVariables}
+    slave = slave_class(
+        guid=description.guid,
+        unzipDirectory=extract(fmu, os.path.join(folder, name)),
+        modelIdentifier=description.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+    slave.instantiate()
+    try:
+        slave.setupExperiment(startTime=0.0)
+        for parameter, kind, value in entries:
+            setter = slave.setInteger if kind == "Integer" else slave.setReal
+            setter([references[parameter]], [_typed(kind, value)])
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+    except Exception:
+        slave.freeInstance()
+        raise
+    return slave, references
+
+
+class _Wiring:
+    """What a Jacobi step reads and passes on, as one getReal per component and one setReal per component.
+
+    ``reads[component]`` are the value references read at each step's end: the recorded signals and the
+    connections' starts; ``recorded`` locates each signal in them, ``passes[component]`` the inputs a
+    component gets and where in the reads their values are.
+    """
+
+    def __init__(self, names, links, references):
+        self.reads = {component: [] for component in references}
+
+        def position(component, variable):
+            reference = references[component][variable]
+            if reference not in self.reads[component]:
+                self.reads[component].append(reference)
+            return component, self.reads[component].index(reference)
+
+        self.recorded = [(name, *position(*name.split(".", 1))) for name in names]
+        self.passes = {component: ([], []) for component in references}
+        for start, start_variable, end, end_variable in links:
+            inputs, sources = self.passes[end]
+            inputs.append(references[end][end_variable])
+            sources.append(position(start, start_variable))
+
+    def read(self, slaves):
+        return {name: slaves[name].getReal(vrs) if vrs else [] for name, vrs in self.reads.items()}
+
+    def transfer(self, slaves, values):
+        for component, (inputs, sources) in self.passes.items():
+            if inputs:
+                slaves[component].setReal(inputs, [values[start][i] for start, i in sources])
+
+
 def run_jacobi(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None, timing="count"):
     """Simulate with a fixed-step Jacobi master of our own on fmpy's FMU2Slave.
 
@@ -357,90 +418,43 @@ def run_jacobi(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None
     every connected variable) are recorded at each step's end, the inputs as
     the step used them.
     """
-    from fmpy import extract, read_model_description
+    from fmpy import extract
     from fmpy.ssp.ssd import read_ssd
 
     check_parameter_sets(ssp, parameter_sets)
     ssd = read_ssd(str(ssp))
-    values = _read_parameter_sets(ssp, parameter_sets)
+    parameters = _read_parameter_sets(ssp, parameter_sets)
     links = [(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections]
     names = signals or sorted({f"{c}.{v}" for link in links for c, v in (link[:2], link[2:])})
-    messages = []
-    slave_class = _logging_slave_class(messages)
-    unpacked = tempfile.TemporaryDirectory()
-    slaves, references, kinds = {}, {}, {}
     steps = round(stop_time / step_size)
     times = _step_times(steps, step_size, timing)
     recorded = {name: np.empty(steps) for name in names}
-    try:
-        with _fmu_errors(messages):
-            archive = extract(str(ssp), os.path.join(unpacked.name, "ssp"))
-            for element in ssd.system.elements:
-                fmu = os.path.join(archive, element.source)
-                description = read_model_description(fmu)
-                references[element.name] = {v.name: v.valueReference for v in description.modelVariables}
-                kinds[element.name] = {v.name: v.type for v in description.modelVariables}
-                slave = slave_class(
-                    guid=description.guid,
-                    unzipDirectory=extract(fmu, os.path.join(unpacked.name, element.name)),
-                    modelIdentifier=description.coSimulation.modelIdentifier,
-                    instanceName=element.name,
-                )
-                slave.instantiate()
-                slaves[element.name] = slave
-                slave.setupExperiment(startTime=0.0)
-                for name, kind, value in values[element.name]:
-                    reference = [references[element.name][name]]
-                    if kind == "Integer":
-                        slave.setInteger(reference, [int(value)])
-                    else:
-                        slave.setReal(reference, [float(value)])
-                slave.enterInitializationMode()
-                slave.exitInitializationMode()
-
-            # Per component, the value references read at each step's end: the recorded signals and the
-            # starts of the connections, and where each connection's value goes.
-            read = {name: [] for name in slaves}
-            for name in names:
-                component, variable = name.split(".", 1)
-                read[component].append(references[component][variable])
-            recorded_at = []
-            for name in names:
-                component, variable = name.split(".", 1)
-                recorded_at.append((name, component, read[component].index(references[component][variable])))
-            sources, targets = [], {name: ([], []) for name in slaves}
-            for start_component, start_variable, end_component, end_variable in links:
-                reference = references[start_component][start_variable]
-                if reference not in read[start_component]:
-                    read[start_component].append(reference)
-                sources.append((start_component, read[start_component].index(reference)))
-                targets[end_component][0].append(references[end_component][end_variable])
-                targets[end_component][1].append(len(sources) - 1)
-
-            def transfer(values):
-                for component, (vrs, positions) in targets.items():
-                    if vrs:
-                        passed = [values[sources[i][0]][sources[i][1]] for i in positions]
-                        slaves[component].setReal(vrs, passed)
-
-            def read_all():
-                return {name: slaves[name].getReal(vrs) if vrs else [] for name, vrs in read.items()}
-
-            transfer(read_all())
-            start = clock.perf_counter()
-            for k in range(steps):
-                for slave in slaves.values():
-                    slave.doStep(times[k], times[k + 1] - times[k] if timing == "count" else step_size)
-                values = read_all()
-                for name, component, position in recorded_at:
-                    recorded[name][k] = values[component][position]
-                transfer(values)
-            wall = clock.perf_counter() - start
-    finally:
-        for slave in slaves.values():
-            slave.terminate()
-            slave.freeInstance()
-        unpacked.cleanup()
+    messages = []
+    slave_class = _logging_slave_class(messages)
+    slaves, references = {}, {}
+    with tempfile.TemporaryDirectory() as folder:
+        try:
+            with _fmu_errors(messages):
+                archive = extract(str(ssp), os.path.join(folder, "ssp"))
+                for element in ssd.system.elements:
+                    fmu = os.path.join(archive, element.source)
+                    slaves[element.name], references[element.name] = _instantiated(
+                        slave_class, fmu, folder, element.name, parameters[element.name]
+                    )
+                wiring = _Wiring(names, links, references)
+                wiring.transfer(slaves, wiring.read(slaves))
+                start = clock.perf_counter()
+                for k in range(steps):
+                    for slave in slaves.values():
+                        slave.doStep(times[k], times[k + 1] - times[k] if timing == "count" else step_size)
+                    values = wiring.read(slaves)
+                    for name, component, position in wiring.recorded:
+                        recorded[name][k] = values[component][position]
+                    wiring.transfer(slaves, values)
+                wall = clock.perf_counter() - start
+        finally:
+            for slave in slaves.values():
+                slave.freeInstance()
     return Trajectory(np.array(times[1:]), recorded, wall)
 
 
