@@ -92,51 +92,110 @@ typedef struct {
     double offset_x, offset_y, offset_z;
 } Curves;
 
-/* F0x less its zero-slip value, the `centred` of _longitudinal_curves. */
-static double centred_fx0(const Curves *curves, double lam0)
-{
-    const PureSlip *pure = &curves->model->pure_slip;
-    double force = pure->fx0(pure->data, lam0, curves->load);
-    return curves->has_offsets ? force - curves->offset_x : force;
-}
-
-/* The adhesion curve of _longitudinal_curves: −F0x(−λ/(1 − 2λ)) for λ < 0, (108). */
-static double adhesion_fx0(const Curves *curves, double lam0)
+/* The slip at which the adhesion curve of _longitudinal_curves reads F0x: −F0x(−λ/(1 − 2λ)) for λ < 0, (108).
+ */
+static double adhesion_curve_slip(const Curves *curves, double lam0)
 {
     if (!curves->model->driving_correction)
-        return centred_fx0(curves, lam0);
-    return sign_of(lam0) * centred_fx0(curves, fabs(lam0) / (1.0 - 2.0 * smaller(lam0, 0.0)));
+        return lam0;
+    return fabs(lam0) / (1.0 - 2.0 * smaller(lam0, 0.0));
 }
 
-/* The sliding curve of _longitudinal_curves: −F0x(−λ) for λ < 0, (109). */
-static double sliding_fx0(const Curves *curves, double lam0)
+/* The slip of the sliding curve of _longitudinal_curves: −F0x(−λ) for λ < 0, (109). */
+static double sliding_curve_slip(const Curves *curves, double lam0)
 {
-    if (!curves->model->driving_correction)
-        return centred_fx0(curves, lam0);
-    return sign_of(lam0) * centred_fx0(curves, fabs(lam0));
+    return curves->model->driving_correction ? fabs(lam0) : lam0;
 }
 
-/* `lateral_curve` of _evaluate_block: each variant's α0 and F0y(α0) less
- * F0y(0), computed once per evaluation. */
+/* A longitudinal curve's value at lam0 from F0x at its curve slip: less F0x(0) (the `centred` of
+ * _longitudinal_curves), with the sign of λ0 under the driving correction. */
+static double longitudinal_curve(const Curves *curves, double lam0, double fx0)
+{
+    double centred = curves->has_offsets ? fx0 - curves->offset_x : fx0;
+    return curves->model->driving_correction ? sign_of(lam0) * centred : centred;
+}
+
+/* The curve values of one evaluation, asked for first and then taken in one batch. */
 typedef struct {
-    int ready;
-    LateralPureSlip slip;
-    double force;
-} LateralCurve;
+    int count;
+    PureSlipCurve curve[PURE_SLIP_BATCH];
+    double slip[PURE_SLIP_BATCH];
+    double value[PURE_SLIP_BATCH];
+} CurveBatch;
 
-static const LateralCurve *lateral_curve(const Curves *curves, LateralCurve cache[], EquivalentSlip variant,
-                                         const Kinematics *kin, double speed_ratio)
+/* The index at which the value of curve(slip) will be. */
+static int ask_curve(CurveBatch *batch, PureSlipCurve curve, double slip)
 {
-    LateralCurve *curve = &cache[variant];
-    if (!curve->ready) {
-        const PureSlip *pure = &curves->model->pure_slip;
-        curve->slip = lateral_slip(variant, kin, speed_ratio, curves->limit_y);
-        curve->force = pure->fy0(pure->data, curve->slip.alpha0, curves->load);
-        if (curves->has_offsets)
-            curve->force = curve->force - curves->offset_y;
-        curve->ready = 1;
+    batch->curve[batch->count] = curve;
+    batch->slip[batch->count] = slip;
+    return batch->count++;
+}
+
+static double curve_value(const PureSlip *pure, PureSlipCurve curve, double slip, double load)
+{
+    switch (curve) {
+    case CURVE_FX0:
+        return pure->fx0(pure->data, slip, load);
+    case CURVE_FY0:
+        return pure->fy0(pure->data, slip, load);
+    default:
+        return pure->mz0(pure->data, slip, load);
     }
-    return curve;
+}
+
+static void evaluate_curves(const PureSlip *pure, double load, CurveBatch *batch)
+{
+    int k;
+    if (pure->curves) {
+        pure->curves(pure->data, batch->count, batch->curve, batch->slip, load, batch->value);
+        return;
+    }
+    for (k = 0; k < batch->count; k++)
+        batch->value[k] = curve_value(pure, batch->curve[k], batch->slip[k], load);
+}
+
+/* `lateral_curve` of _evaluate_block: the α0 of each variant the evaluation uses (adhesion, sliding and
+ * the region-invariant slip of the moment), once each, and F0y(α0) less F0y(0). */
+typedef struct {
+    int count;
+    EquivalentSlip variant[3];
+    LateralPureSlip slip[3];
+    int value_index[3]; /* of F0y(α0) in the curve batch */
+    double force[3];
+} LateralCurves;
+
+static int lateral_index(LateralCurves *lateral, const Curves *curves, EquivalentSlip variant,
+                         const Kinematics *kin, double speed_ratio)
+{
+    int k;
+    for (k = 0; k < lateral->count; k++)
+        if (lateral->variant[k] == variant)
+            return k;
+    lateral->variant[k] = variant;
+    lateral->slip[k] = lateral_slip(variant, kin, speed_ratio, curves->limit_y);
+    return lateral->count++;
+}
+
+/* The lateral slips of the variants, their angles in one batch, and their F0y asked of ``batch``. */
+static void lateral_slips(LateralCurves *lateral, CurveBatch *batch)
+{
+    LateralPureSlip *slips[3];
+    int k;
+    for (k = 0; k < lateral->count; k++)
+        slips[k] = &lateral->slip[k];
+    lateral_slip_angles(lateral->count, slips);
+    for (k = 0; k < lateral->count; k++)
+        lateral->value_index[k] = ask_curve(batch, CURVE_FY0, lateral->slip[k].alpha0);
+}
+
+static void lateral_forces(LateralCurves *lateral, const Curves *curves, const CurveBatch *batch)
+{
+    int k;
+    for (k = 0; k < lateral->count; k++) {
+        lateral->force[k] = batch->value[lateral->value_index[k]];
+        if (curves->has_offsets)
+            lateral->force[k] = lateral->force[k] - curves->offset_y;
+    }
 }
 
 static void format_number(char *text, size_t size, double value) { snprintf(text, size, "%.17g", value); }
@@ -215,13 +274,15 @@ int combined_slip_evaluate(const CombinedSlip *model, double lam, double alpha, 
     static const CombinedSlipResult airborne = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     Curves curves;
     Kinematics kin;
-    LateralCurve lateral[SLIP_VARIANT_COUNT] = {{0, {0.0, 0.0, 0.0}, 0.0}};
-    const LateralCurve *curve;
+    CurveBatch batch;
+    LateralCurves lateral;
+    const LateralPureSlip *slip_a, *slip_s, *slip_r;
     const PureSlip *pure = &model->pure_slip;
-    double speed_ratio, lam0, scale_x, scale_y, one_minus_psi, adhering, psi;
-    double Fax, Fay, mu_x, mu_y, cos_f, sin_f, sliding_load, Fsx, Fsy;
+    double speed_ratio, lam0_a, lam0_s, scale_x, scale_y, one_minus_psi, adhering, psi;
+    double Fax, Fay, mu_x, mu_y, cos_f, sin_f, sliding_load, Fsx, Fsy, force_a, force_s, force_r;
     double half_length, mz_region, abs_sin_f, Mz_lateral, compliance, Mz_deformation;
     double load_low, load_high, load, load_scale;
+    int fx_a, fx_s, mz_r, lateral_a, lateral_s, lateral_r;
 
     if (!(Fz > 0.0)) { /* wheel off the ground */
         *result = airborne;
@@ -236,25 +297,43 @@ int combined_slip_evaluate(const CombinedSlip *model, double lam, double alpha, 
     psi = kin.psi;
     speed_ratio = v / reference_speed(model);
 
+    /* The equivalent pure slips of adhesion, sliding and the moment, then the six curve values
+     * at them in one batch. */
+    lam0_a = longitudinal_slip(model->adhesion, &kin, speed_ratio, curves.limit_x);
+    lam0_s = longitudinal_slip(model->sliding, &kin, speed_ratio, curves.limit_x);
+    lateral.count = 0;
+    lateral_a = lateral_index(&lateral, &curves, model->adhesion, &kin, speed_ratio);
+    lateral_s = lateral_index(&lateral, &curves, model->sliding, &kin, speed_ratio);
+    lateral_r = lateral_index(&lateral, &curves, SLIP_REGION, &kin, speed_ratio);
+    batch.count = 0;
+    fx_a = ask_curve(&batch, CURVE_FX0, adhesion_curve_slip(&curves, lam0_a));
+    fx_s = ask_curve(&batch, CURVE_FX0, sliding_curve_slip(&curves, lam0_s));
+    lateral_slips(&lateral, &batch);
+    slip_a = &lateral.slip[lateral_a];
+    slip_s = &lateral.slip[lateral_s];
+    slip_r = &lateral.slip[lateral_r];
+    mz_r = ask_curve(&batch, CURVE_MZ0, slip_r->alpha0);
+    evaluate_curves(pure, load, &batch);
+    lateral_forces(&lateral, &curves, &batch);
+    force_a = lateral.force[lateral_a];
+    force_s = lateral.force[lateral_s];
+    force_r = lateral.force[lateral_r];
+
     /* Adhesion, Properties 5 and 8: Fa = A·(1 − ψ)². */
-    lam0 = longitudinal_slip(model->adhesion, &kin, speed_ratio, curves.limit_x);
-    scale_x = adhesion_scale(kin.sigma_x, adhesion_fx0(&curves, lam0), lam0, 1.0 - lam0, curves.limit_x,
-                             curves.c_lambda, model->rho_x);
-    curve = lateral_curve(&curves, lateral, model->adhesion, &kin, speed_ratio);
-    scale_y = adhesion_scale(kin.sigma_y, curve->force, curve->slip.sin_alpha0, curve->slip.cos_alpha0,
-                             curves.limit_y, curves.c_alpha, model->rho_y);
+    scale_x = adhesion_scale(kin.sigma_x, longitudinal_curve(&curves, lam0_a, batch.value[fx_a]), lam0_a,
+                             1.0 - lam0_a, curves.limit_x, curves.c_lambda, model->rho_x);
+    scale_y = adhesion_scale(kin.sigma_y, force_a, slip_a->sin_alpha0, slip_a->cos_alpha0, curves.limit_y,
+                             curves.c_alpha, model->rho_y);
     one_minus_psi = 1.0 - psi;
     adhering = one_minus_psi * one_minus_psi;
     Fax = scale_x * adhering;
     Fay = scale_y * adhering;
 
     /* Sliding, Properties 6, 9, 11 and 13: Fs = −μ̂·Fz·ψ²(3 − 2ψ)·(cos βf, sin βf). */
-    lam0 = longitudinal_slip(model->sliding, &kin, speed_ratio, curves.limit_x);
-    mu_x = sliding_friction_estimate(sliding_fx0(&curves, lam0), lam0, 1.0 - lam0, curves.limit_x,
-                                     curves.c_lambda, model->rho_x);
-    curve = lateral_curve(&curves, lateral, model->sliding, &kin, speed_ratio);
-    mu_y = sliding_friction_estimate(curve->force, curve->slip.sin_alpha0, curve->slip.cos_alpha0,
-                                     curves.limit_y, curves.c_alpha, model->rho_y);
+    mu_x = sliding_friction_estimate(longitudinal_curve(&curves, lam0_s, batch.value[fx_s]), lam0_s,
+                                     1.0 - lam0_s, curves.limit_x, curves.c_lambda, model->rho_x);
+    mu_y = sliding_friction_estimate(force_s, slip_s->sin_alpha0, slip_s->cos_alpha0, curves.limit_y,
+                                     curves.c_alpha, model->rho_y);
     sliding_direction(kin.cos_beta, kin.sin_beta, mu_x, mu_y, model->friction, &cos_f, &sin_f);
     sliding_load = sliding_load_fraction(psi);
     Fsx = -mu_x * sliding_load * cos_f;
@@ -264,16 +343,15 @@ int combined_slip_evaluate(const CombinedSlip *model, double lam, double alpha, 
      * an aligning stiffness <= 0 (a residual torque outweighing the trail)
      * gives no contact length, (142). */
     half_length = 3.0 * larger(curves.c_z, 0.0) / curves.c_alpha;
-    curve = lateral_curve(&curves, lateral, SLIP_REGION, &kin, speed_ratio);
-    mz_region = pure->mz0(pure->data, curve->slip.alpha0, load);
+    mz_region = batch.value[mz_r];
     if (curves.has_offsets)
         mz_region = mz_region - curves.offset_z;
     abs_sin_f = fabs(sin_f);
-    Mz_lateral = mz_region * abs_sin_f
-                 + adhesive_trail(psi, half_length) * adhesion_fraction(psi, model->rho_y)
-                       * (kin.sigma_y * curve->slip.cos_alpha0
-                              * secant_slope(curve->force, curve->slip.sin_alpha0, curves.c_alpha)
-                          - curve->force * abs_sin_f);
+    Mz_lateral =
+        mz_region * abs_sin_f
+        + adhesive_trail(psi, half_length) * adhesion_fraction(psi, model->rho_y)
+              * (kin.sigma_y * slip_r->cos_alpha0 * secant_slope(force_r, slip_r->sin_alpha0, curves.c_alpha)
+                 - force_r * abs_sin_f);
 
     /* Deformation torque M''z from the force parts, (61) and (62). */
     compliance = half_length * (1.0 / curves.c_lambda - 1.0 / curves.c_alpha);

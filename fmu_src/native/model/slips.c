@@ -4,11 +4,13 @@
 #include <math.h>
 
 #include "model/numeric.h"
+#include "model/vector_math.h"
 
 /* cos_sin: (cos α, sin α) from tan(α/2). */
 static void cos_sin(double alpha, double *cos_alpha, double *sin_alpha)
 {
-    double t = tan(0.5 * alpha);
+    double half = 0.5 * alpha, t;
+    vector_tan(1, &half, &t);
     double t2 = t * t;
     double inverse = 1.0 / (1.0 + t2);
     *cos_alpha = (1.0 - t2) * inverse;
@@ -72,7 +74,7 @@ static LateralPureSlip lateral_pure_slip(double opposite, double adjacent)
     double norm_oa = norm(opposite, adjacent);
     double degenerate = (double)(norm_oa == 0.0);
     double divisor = norm_oa + degenerate;
-    LateralPureSlip slip = {atan2(opposite, adjacent), opposite / divisor, (adjacent + degenerate) / divisor};
+    LateralPureSlip slip = {0.0, opposite / divisor, (adjacent + degenerate) / divisor, opposite, adjacent};
     return slip;
 }
 
@@ -80,8 +82,22 @@ static LateralPureSlip lateral_pure_slip(double opposite, double adjacent)
 static LateralPureSlip lateral_pure_slip_from_sine(double sin_alpha0)
 {
     double cos_alpha0 = sqrt(1.0 - sin_alpha0 * sin_alpha0);
-    LateralPureSlip slip = {atan2(sin_alpha0, cos_alpha0), sin_alpha0, cos_alpha0};
+    LateralPureSlip slip = {0.0, sin_alpha0, cos_alpha0, sin_alpha0, cos_alpha0};
     return slip;
+}
+
+void lateral_slip_angles(int count, LateralPureSlip *const slips[])
+{
+    double opposite[SLIP_ANGLES_AT_ONCE] = {0.0}, adjacent[SLIP_ANGLES_AT_ONCE] = {0.0};
+    double angle[SLIP_ANGLES_AT_ONCE];
+    int k;
+    for (k = 0; k < count; k++) {
+        opposite[k] = slips[k]->opposite;
+        adjacent[k] = slips[k]->adjacent;
+    }
+    vector_atan2(count, opposite, adjacent, angle);
+    for (k = 0; k < count; k++)
+        slips[k]->alpha0 = angle[k];
 }
 
 double deformation_invariant_slip_x(const Kinematics *kin) { return kin->lam; }

@@ -17,10 +17,17 @@ typedef struct {
     double cos_beta, sin_beta;
 } Kinematics;
 
-/* An equivalent slip angle α0 with its sine and cosine. */
+/* An equivalent slip angle α0 with its sine and cosine. The functions below
+ * give sin α0, cos α0 and the arguments of α0 = atan2(opposite, adjacent);
+ * lateral_slip_angles then takes the arctangents of all the slips of one
+ * evaluation at once, where Python's np.arctan2 takes each array. */
 typedef struct {
     double alpha0, sin_alpha0, cos_alpha0;
+    double opposite, adjacent;
 } LateralPureSlip;
+
+/* The most slips lateral_slip_angles takes in one call: one per variant. */
+#define SLIP_ANGLES_AT_ONCE 4
 
 /* (x, y)/|(x, y)| into *ux, *uy, and the norm; (0, 0) for the zero vector. */
 double unit_vector(double x, double y, double *ux, double *uy);
@@ -37,6 +44,8 @@ double velocity_invariant_slip_x(const Kinematics *kin, double speed_ratio);
 LateralPureSlip velocity_invariant_slip_y(const Kinematics *kin, double speed_ratio);
 double velocity_component_invariant_slip_x(const Kinematics *kin, double speed_ratio);
 LateralPureSlip velocity_component_invariant_slip_y(const Kinematics *kin, double speed_ratio);
+/* alpha0 of each of the count <= SLIP_ANGLES_AT_ONCE slips. */
+void lateral_slip_angles(int count, LateralPureSlip *const slips[]);
 
 /* The slip lag (11) over one step. */
 double relaxed_slip(double previous, double target, double speed, double step, double relaxation_length);

@@ -2,39 +2,70 @@
  */
 #include "pure_slip/magic_formula.h"
 
-#include <math.h>
 #include <stddef.h>
+
+#include "model/vector_math.h"
 
 static const double PI = 3.14159265358979323846;
 
-static double magic_formula(const MagicFormula *mf, double x, double Fz)
+/* sign·(D·Fz)·sin(C·atan(Bx − E(Bx − atan Bx))) of each curve: MagicFormula.__call__ with the curve's
+ * sign (−1 for F0x and F0y, +1 for M0z), the arctangents and sines of all the curves taken at once. */
+static void magic_formula_curves(const void *data, int count, const PureSlipCurve *curve, const double *slip,
+                                 double Fz, double *value)
 {
-    double bx = mf->B * x;
-    double phase = mf->C * atan(bx - mf->E * (bx - atan(bx)));
-    return (mf->D * Fz) * sin(phase);
+    const MagicFormulaTire *tire = data;
+    const MagicFormula *channel[PURE_SLIP_BATCH];
+    double bx[PURE_SLIP_BATCH] = {0.0}, angle[PURE_SLIP_BATCH];
+    int k;
+    for (k = 0; k < count; k++) {
+        channel[k] = curve[k] == CURVE_FX0 ? &tire->x : curve[k] == CURVE_FY0 ? &tire->y : &tire->z;
+        bx[k] = channel[k]->B * slip[k];
+    }
+    vector_atan(count, bx, angle);
+    for (k = 0; k < count; k++)
+        angle[k] = bx[k] - channel[k]->E * (bx[k] - angle[k]);
+    vector_atan(count, angle, angle);
+    for (k = 0; k < count; k++)
+        angle[k] = channel[k]->C * angle[k];
+    vector_sin(count, angle, angle);
+    for (k = 0; k < count; k++) {
+        double force = (channel[k]->D * Fz) * angle[k];
+        value[k] = curve[k] == CURVE_MZ0 ? force : -force;
+    }
+}
+
+static double magic_formula_curve(const void *data, PureSlipCurve curve, double slip, double Fz)
+{
+    double value;
+    magic_formula_curves(data, 1, &curve, &slip, Fz, &value);
+    return value;
 }
 
 static double magic_formula_slope(const MagicFormula *mf, double Fz) { return (mf->B * mf->C * mf->D) * Fz; }
 
 static double magic_formula_peak(const MagicFormula *mf, double Fz)
 {
-    double shape = mf->C >= 1.0 ? 1.0 : sin(0.5 * PI * mf->C);
+    double shape = 1.0;
+    if (mf->C < 1.0) {
+        double quarter_turns = 0.5 * PI * mf->C;
+        vector_sin(1, &quarter_turns, &shape);
+    }
     return (mf->D * shape) * Fz;
 }
 
 static double mf_fx0(const void *data, double lam, double Fz)
 {
-    return -magic_formula(&((const MagicFormulaTire *)data)->x, lam, Fz);
+    return magic_formula_curve(data, CURVE_FX0, lam, Fz);
 }
 
 static double mf_fy0(const void *data, double alpha, double Fz)
 {
-    return -magic_formula(&((const MagicFormulaTire *)data)->y, alpha, Fz);
+    return magic_formula_curve(data, CURVE_FY0, alpha, Fz);
 }
 
 static double mf_mz0(const void *data, double alpha, double Fz)
 {
-    return magic_formula(&((const MagicFormulaTire *)data)->z, alpha, Fz);
+    return magic_formula_curve(data, CURVE_MZ0, alpha, Fz);
 }
 
 static void mf_stiffness(const void *data, double Fz, double *c_lambda, double *c_alpha, double *c_z)
@@ -54,6 +85,7 @@ static void mf_peaks(const void *data, double Fz, double *fx_peak, double *fy_pe
 
 PureSlip magic_formula_pure_slip(const MagicFormulaTire *tire)
 {
-    PureSlip source = {tire, mf_fx0, mf_fy0, mf_mz0, mf_stiffness, mf_peaks, NULL, 0.0, 0, 0.0, 0.0};
+    PureSlip source = {tire, mf_fx0, mf_fy0, mf_mz0, mf_stiffness, mf_peaks,
+                       NULL, 0.0,    0,      0.0,    0.0,          magic_formula_curves};
     return source;
 }

@@ -7,6 +7,7 @@
 #include "pure_slip/tir_tire.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #define TIR_PI 3.14159265358979323846
 #define TIR_TWO_OVER_PI (2.0 / TIR_PI)
@@ -278,7 +279,8 @@ PureSlip tir_pure_slip(const TirModel *model)
                        tir_reference_speed(model),
                        1,
                        0.0,
-                       0.0};
+                       0.0,
+                       NULL};
     tir_load_range(model, &source.load_low, &source.load_high);
     return source;
 }
