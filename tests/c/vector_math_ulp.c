@@ -3,14 +3,19 @@
  * domain (a fixed xorshift sequence, so that each run draws the same):
  *
  *   vector_math_ulp COUNT
+ *       one line per function and domain: "NAME DOMAIN max_ulp MAX mean_ulp
+ *       MEAN worst_argument X [Y] ns_per_value NS libm NS"
+ *   vector_math_ulp special
+ *       "NAME Y X OURS LIBM" (%a) at the signed zeros, the infinities and
+ *       NaN, each function of a batch of them
  *
- * prints one line per function and domain: "NAME DOMAIN max_ulp MAX mean_ulp
- * MEAN worst_argument X [Y] ns_per_value NS" and exits 0. Compiled with the
+ * Exit status 0. Compiled with the
  * model's sources (-I fmu_src/native model/vector_math.c). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "model/vector_math.h"
@@ -140,6 +145,32 @@ static void measure(const Domain *d, long count)
                1e9 * libm_elapsed / (double)done);
 }
 
+/* atan2 at each pair of the special values, and atan, sin and tan at each value. */
+static void special(void)
+{
+    static const double values[] = {0.0, -0.0, 1.0, -1.0, INFINITY, -INFINITY, NAN, 1e-310, -1e300};
+    enum { N = sizeof values / sizeof values[0] };
+    double y[N * N], x[N * N], ours[N * N];
+    int i, j;
+    for (i = 0; i < N; i++)
+        for (j = 0; j < N; j++) {
+            y[i * N + j] = values[i];
+            x[i * N + j] = values[j];
+        }
+    vector_atan2(N * N, y, x, ours);
+    for (i = 0; i < N * N; i++)
+        printf("atan2 %a %a %a %a\n", y[i], x[i], ours[i], atan2(y[i], x[i]));
+    vector_atan(N, values, ours);
+    for (i = 0; i < N; i++)
+        printf("atan 0 %a %a %a\n", values[i], ours[i], atan(values[i]));
+    vector_sin(N, values, ours);
+    for (i = 0; i < N; i++)
+        printf("sin 0 %a %a %a\n", values[i], ours[i], sin(values[i]));
+    vector_tan(N, values, ours);
+    for (i = 0; i < N; i++)
+        printf("tan 0 %a %a %a\n", values[i], ours[i], tan(values[i]));
+}
+
 int main(int argc, char **argv)
 {
     static const Domain domains[] = {
@@ -154,6 +185,10 @@ int main(int argc, char **argv)
     };
     long count = argc > 1 ? atol(argv[1]) : 1000000;
     size_t k;
+    if (argc > 1 && strcmp(argv[1], "special") == 0) {
+        special();
+        return 0;
+    }
     if (count < CHUNK) {
         fprintf(stderr, "usage: vector_math_ulp COUNT (>= %d, taken in chunks of as many)\n", CHUNK);
         return 2;

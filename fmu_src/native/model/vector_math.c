@@ -1,8 +1,10 @@
 /* Elementary functions over short arrays; see vector_math.h.
  *
- * Each kernel works on VECTOR_MATH_LANES lanes at a time with no branch on a
- * lane's value: the cases of a reduction are picked by selects, so that a loop
- * over the lanes is straight-line code. The polynomials are fitted to the
+ * Each kernel works on a pair of lanes, the two doubles of the baseline
+ * vector registers (SSE2, NEON), with no branch on a lane's value: the cases
+ * of a reduction are picked by selects, so that the loop over the pair is
+ * straight-line code the compiler vectorises. A call takes its values in
+ * passes of up to VECTOR_MATH_LANES, each as many pairs as it needs. The polynomials are fitted to the
  * relative error by tools/vector_math_coefficients.py; each holds on its
  * reduced interval to better than 1e-17, so that the rounding of the few
  * operations after it sets the error. */
@@ -13,6 +15,7 @@
 #include <string.h>
 
 #define LANES VECTOR_MATH_LANES
+#define PAIR 2
 
 /* The arctangent is reduced to |t| <= tan(π/8) by atan(y/x) = π/4 + atan((y − x)/(y + x)) and
  * atan(y/x) = π/2 + atan(−x/y), where atan(t) = t + t³·P(t²). */
@@ -33,6 +36,7 @@ static const double COS_COEFFICIENTS[] = {0.04166666666666659,    -0.00138888888
 /* π/4, π/2 and π, each as the nearest double and the rest. */
 static const double PI_4_HIGH = 0x1.921fb54442d18p-1, PI_4_LOW = 0x1.1a62633145c07p-55;
 static const double PI_2_HIGH = 0x1.921fb54442d18p+0, PI_2_LOW = 0x1.1a62633145c07p-54;
+static const double THREE_PI_4_HIGH = 0x1.2d97c7f3321d2p+1, THREE_PI_4_LOW = 0x1.a79394c9e8a0ap-54;
 static const double PI_HIGH = 0x1.921fb54442d18p+1, PI_LOW = 0x1.1a62633145c07p-53;
 
 /* π/2 in three parts, the first two of 33 bits, so that k·part is exact for |k| < 2^20: the
@@ -96,19 +100,24 @@ static double choose(uint64_t mask, double if_set, double otherwise)
     return double_of((bits_of(if_set) & mask) | (bits_of(otherwise) & ~mask));
 }
 
-/* atan(y/x) in [0, π/2] for y, x >= 0, not both zero nor both infinite. Which reduction a lane
- * takes is read from the signs of x·tan(π/8) − y and y·tan(π/8) − x, whose rounding keeps the sign. */
-static void first_quadrant_angle(const double *restrict y, const double *restrict x, double *restrict angle)
+/* atan(y/x) in [0, π/2] for y, x >= 0 not both zero nor both infinite, or π − atan(y/x) in the lanes
+ * where ``left`` is set (x < 0 in atan2). Which reduction a lane takes is read from the signs of
+ * x·tan(π/8) − y and y·tan(π/8) − x, whose rounding keeps the sign; the reflection negates the reduced
+ * part and takes π less the offset, so that it costs no accuracy. */
+static void half_plane_angle(const double *restrict y, const double *restrict x,
+                             const uint64_t *restrict left, double *restrict angle)
 {
     int k;
-    for (k = 0; k < LANES; k++) {
+    for (k = 0; k < PAIR; k++) {
         uint64_t below = mask_where_not_negative(x[k] * TAN_PI_8 - y[k]);          /* y/x <= tan(π/8) */
         uint64_t above = mask_where_not_negative(y[k] * TAN_PI_8 - x[k]) & ~below; /* y/x >= tan(3π/8) */
         double numerator = choose(below, y[k], choose(above, -x[k], y[k] - x[k]));
         double denominator = choose(below, x[k], choose(above, y[k], y[k] + x[k]));
-        double offset_high = choose(below, 0.0, choose(above, PI_2_HIGH, PI_4_HIGH));
-        double offset_low = choose(below, 0.0, choose(above, PI_2_LOW, PI_4_LOW));
-        double t = numerator / denominator;
+        double offset_high = choose(below, choose(left[k], PI_HIGH, 0.0),
+                                    choose(above, PI_2_HIGH, choose(left[k], THREE_PI_4_HIGH, PI_4_HIGH)));
+        double offset_low = choose(below, choose(left[k], PI_LOW, 0.0),
+                                   choose(above, PI_2_LOW, choose(left[k], THREE_PI_4_LOW, PI_4_LOW)));
+        double t = double_of(bits_of(numerator / denominator) ^ (left[k] & SIGN_BIT));
         double t2 = t * t;
         double tail = t * (t2 * atan_polynomial(t2));
         angle[k] = offset_high + (t + (tail + offset_low));
@@ -117,44 +126,54 @@ static void first_quadrant_angle(const double *restrict y, const double *restric
 
 static int lanes_of_pass(int count, int start) { return count - start < LANES ? count - start : LANES; }
 
+static void half_plane_angles(int lanes, const double *y, const double *x, const uint64_t *left,
+                              double *angle)
+{
+    int k;
+    for (k = 0; k < lanes; k += PAIR)
+        half_plane_angle(y + k, x + k, left + k, angle + k);
+}
+
 void vector_atan(int count, const double *x, double *result)
 {
     double magnitude[LANES], one[LANES], angle[LANES];
+    uint64_t right[LANES];
     int start, k;
-    for (k = 0; k < LANES; k++)
+    for (k = 0; k < LANES; k++) {
         one[k] = 1.0;
+        right[k] = 0;
+    }
     for (start = 0; start < count; start += LANES) {
         int lanes = lanes_of_pass(count, start);
-        for (k = 0; k < LANES; k++)
+        for (k = 0; k < lanes + (lanes & 1); k++) /* an odd count's last pair, filled with 0 */
             magnitude[k] = k < lanes ? fabs(x[start + k]) : 0.0;
-        first_quadrant_angle(magnitude, one, angle);
+        half_plane_angles(lanes, magnitude, one, right, angle);
         for (k = 0; k < lanes; k++)
             result[start + k] = double_of(bits_of(angle[k]) | (bits_of(x[start + k]) & SIGN_BIT));
     }
 }
 
-/* The reflections of C99's atan2 (the sign of a zero x picks 0 or π), from the first-quadrant angle. */
+/* atan2 as C99 has it: the sign of x, even of a zero, picks the half plane, the sign of y the half. */
 void vector_atan2(int count, const double *y, const double *x, double *result)
 {
     double opposite[LANES], adjacent[LANES], angle[LANES];
+    uint64_t left[LANES];
     int start, k;
     for (start = 0; start < count; start += LANES) {
         int lanes = lanes_of_pass(count, start);
-        for (k = 0; k < LANES; k++) {
+        for (k = 0; k < lanes + (lanes & 1); k++) {
             opposite[k] = k < lanes ? fabs(y[start + k]) : 0.0;
             adjacent[k] = k < lanes ? fabs(x[start + k]) : 1.0;
+            left[k] = k < lanes ? ~mask_where_not_negative(x[start + k]) : 0;
             if (opposite[k] == adjacent[k] && (opposite[k] == 0.0 || isinf(opposite[k]))) {
                 /* 0/0 lies on the x axis, ∞/∞ on the diagonal */
                 adjacent[k] = 1.0;
                 opposite[k] = opposite[k] == 0.0 ? 0.0 : 1.0;
             }
         }
-        first_quadrant_angle(opposite, adjacent, angle);
-        for (k = 0; k < lanes; k++) {
-            uint64_t left = ~mask_where_not_negative(x[start + k]);
-            double reflected = choose(left, (PI_HIGH - angle[k]) + PI_LOW, angle[k]);
-            result[start + k] = double_of(bits_of(reflected) | (bits_of(y[start + k]) & SIGN_BIT));
-        }
+        half_plane_angles(lanes, opposite, adjacent, left, angle);
+        for (k = 0; k < lanes; k++)
+            result[start + k] = double_of(bits_of(angle[k]) | (bits_of(y[start + k]) & SIGN_BIT));
     }
 }
 
@@ -163,7 +182,7 @@ static void reduced_sin_cos(const double *restrict x, double *restrict sine, dou
                             uint64_t *restrict quadrant)
 {
     int k;
-    for (k = 0; k < LANES; k++) {
+    for (k = 0; k < PAIR; k++) {
         double shifted = x[k] * TWO_OVER_PI + ROUNDING_SHIFT;
         double q = shifted - ROUNDING_SHIFT;
         double r = ((x[k] - q * PI_2_PART1) - q * PI_2_PART2) - q * PI_2_PART3;
@@ -174,69 +193,57 @@ static void reduced_sin_cos(const double *restrict x, double *restrict sine, dou
     }
 }
 
-/* The lanes of one pass: the first ``lanes`` of x within the reduction limit, else zeros. */
-static void load_lanes(int lanes, const double *x, double *lane)
-{
-    int k;
-    for (k = 0; k < LANES; k++)
-        lane[k] = k < lanes && fabs(x[k]) <= VECTOR_MATH_REDUCTION_LIMIT ? x[k] : 0.0;
-}
-
-/* The lanes' results out, libm's for arguments beyond the reduction limit, NaN and the infinities. */
-static void store_lanes(int lanes, const double *x, const double *lane, double *result,
-                        double (*libm)(double))
-{
-    int k;
-    for (k = 0; k < lanes; k++)
-        result[k] = fabs(x[k]) <= VECTOR_MATH_REDUCTION_LIMIT ? lane[k] : libm(x[k]);
-}
-
 /* sin(q·π/2 + r) is ±sin r for even q, ±cos r for odd q; the sign flips for q mod 4 >= 2. */
-static void sine_lanes(const double *restrict x, double *restrict value)
+static void sine_pair(const double *restrict x, double *restrict value)
 {
-    double sine[LANES], cosine[LANES];
-    uint64_t quadrant[LANES];
+    double sine[PAIR], cosine[PAIR];
+    uint64_t quadrant[PAIR];
     int k;
     reduced_sin_cos(x, sine, cosine, quadrant);
-    for (k = 0; k < LANES; k++) {
+    for (k = 0; k < PAIR; k++) {
         uint64_t odd = (uint64_t)0 - (quadrant[k] & 1u);
         value[k] = double_of(bits_of(choose(odd, cosine[k], sine[k])) ^ ((quadrant[k] & 2u) << 62));
     }
 }
 
 /* tan(q·π/2 + r) is tan r for even q, −1/tan r for odd q. */
-static void tangent_lanes(const double *restrict x, double *restrict value)
+static void tangent_pair(const double *restrict x, double *restrict value)
 {
-    double sine[LANES], cosine[LANES];
-    uint64_t quadrant[LANES];
+    double sine[PAIR], cosine[PAIR];
+    uint64_t quadrant[PAIR];
     int k;
     reduced_sin_cos(x, sine, cosine, quadrant);
-    for (k = 0; k < LANES; k++) {
+    for (k = 0; k < PAIR; k++) {
         uint64_t odd = (uint64_t)0 - (quadrant[k] & 1u);
         value[k] = choose(odd, -cosine[k], sine[k]) / choose(odd, sine[k], cosine[k]);
     }
 }
 
-void vector_sin(int count, const double *x, double *result)
+/* sin or tan over count values in passes: the lanes within the reduction limit by the pair kernel,
+ * libm's function for the arguments beyond it, NaN and the infinities. */
+static void reduced_function(int count, const double *x, double *result,
+                             void (*pair)(const double *restrict, double *restrict), double (*libm)(double))
 {
     double lane[LANES], value[LANES];
-    int start;
+    int start, k;
     for (start = 0; start < count; start += LANES) {
         int lanes = lanes_of_pass(count, start);
-        load_lanes(lanes, x + start, lane);
-        sine_lanes(lane, value);
-        store_lanes(lanes, x + start, value, result + start, sin);
+        for (k = 0; k < lanes + (lanes & 1); k++)
+            lane[k] = k < lanes && fabs(x[start + k]) <= VECTOR_MATH_REDUCTION_LIMIT ? x[start + k] : 0.0;
+        for (k = 0; k < lanes; k += PAIR)
+            pair(lane + k, value + k);
+        for (k = 0; k < lanes; k++)
+            result[start + k] =
+                fabs(x[start + k]) <= VECTOR_MATH_REDUCTION_LIMIT ? value[k] : libm(x[start + k]);
     }
+}
+
+void vector_sin(int count, const double *x, double *result)
+{
+    reduced_function(count, x, result, sine_pair, sin);
 }
 
 void vector_tan(int count, const double *x, double *result)
 {
-    double lane[LANES], value[LANES];
-    int start;
-    for (start = 0; start < count; start += LANES) {
-        int lanes = lanes_of_pass(count, start);
-        load_lanes(lanes, x + start, lane);
-        tangent_lanes(lane, value);
-        store_lanes(lanes, x + start, value, result + start, tan);
-    }
+    reduced_function(count, x, result, tangent_pair, tan);
 }
