@@ -188,7 +188,8 @@ static void reduced_sin_cos(const double *restrict x, double *restrict sine, dou
         double r = ((x[k] - q * PI_2_PART1) - q * PI_2_PART2) - q * PI_2_PART3;
         double u = r * r;
         quadrant[k] = bits_of(shifted) & 3u;
-        sine[k] = r + r * (u * sin_polynomial(u));
+        /* r's sign on the sum: the same for r != 0, and sin(−0) = −0, where −0 + 0 would give +0 */
+        sine[k] = double_of(bits_of(r + r * (u * sin_polynomial(u))) | (bits_of(r) & SIGN_BIT));
         cosine[k] = 1.0 - (0.5 * u - u * (u * cos_polynomial(u)));
     }
 }
