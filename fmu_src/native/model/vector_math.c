@@ -50,7 +50,7 @@ static const double ROUNDING_SHIFT = 0x1.8p52;
 /* The polynomials in Estrin's scheme: pairs, then pairs of pairs, so that the lanes wait on a few
  * products in turn rather than on one product per coefficient. Written out, not looped, so that the
  * loop over the lanes vectorises. */
-static double atan_polynomial(double u)
+static inline double atan_polynomial(double u)
 {
     const double *c = ATAN_COEFFICIENTS;
     double u2 = u * u, u4 = u2 * u2, u8 = u4 * u4;
@@ -60,14 +60,14 @@ static double atan_polynomial(double u)
     return (low + u4 * middle) + u8 * high;
 }
 
-static double sin_polynomial(double u)
+static inline double sin_polynomial(double u)
 {
     const double *c = SIN_COEFFICIENTS;
     double u2 = u * u;
     return ((c[0] + c[1] * u) + u2 * (c[2] + c[3] * u)) + (u2 * u2) * (c[4] + c[5] * u);
 }
 
-static double cos_polynomial(double u)
+static inline double cos_polynomial(double u)
 {
     const double *c = COS_COEFFICIENTS;
     double u2 = u * u;
@@ -104,8 +104,8 @@ static double choose(uint64_t mask, double if_set, double otherwise)
  * where ``left`` is set (x < 0 in atan2). Which reduction a lane takes is read from the signs of
  * x·tan(π/8) − y and y·tan(π/8) − x, whose rounding keeps the sign; the reflection negates the reduced
  * part and takes π less the offset, so that it costs no accuracy. */
-static void half_plane_angle(const double *restrict y, const double *restrict x,
-                             const uint64_t *restrict left, double *restrict angle)
+static inline void half_plane_angle(const double *restrict y, const double *restrict x,
+                                    const uint64_t *restrict left, double *restrict angle)
 {
     int k;
     for (k = 0; k < PAIR; k++) {
@@ -178,8 +178,8 @@ void vector_atan2(int count, const double *y, const double *x, double *result)
 }
 
 /* x = q·π/2 + r with |r| <= π/4: sin r, cos r and q mod 4 of each lane. */
-static void reduced_sin_cos(const double *restrict x, double *restrict sine, double *restrict cosine,
-                            uint64_t *restrict quadrant)
+static inline void reduced_sin_cos(const double *restrict x, double *restrict sine, double *restrict cosine,
+                                   uint64_t *restrict quadrant)
 {
     int k;
     for (k = 0; k < PAIR; k++) {
@@ -195,7 +195,7 @@ static void reduced_sin_cos(const double *restrict x, double *restrict sine, dou
 }
 
 /* sin(q·π/2 + r) is ±sin r for even q, ±cos r for odd q; the sign flips for q mod 4 >= 2. */
-static void sine_pair(const double *restrict x, double *restrict value)
+static inline void sine_pair(const double *restrict x, double *restrict value)
 {
     double sine[PAIR], cosine[PAIR];
     uint64_t quadrant[PAIR];
@@ -208,7 +208,7 @@ static void sine_pair(const double *restrict x, double *restrict value)
 }
 
 /* tan(q·π/2 + r) is tan r for even q, −1/tan r for odd q. */
-static void tangent_pair(const double *restrict x, double *restrict value)
+static inline void tangent_pair(const double *restrict x, double *restrict value)
 {
     double sine[PAIR], cosine[PAIR];
     uint64_t quadrant[PAIR];
@@ -222,8 +222,9 @@ static void tangent_pair(const double *restrict x, double *restrict value)
 
 /* sin or tan over count values in passes: the lanes within the reduction limit by the pair kernel,
  * libm's function for the arguments beyond it, NaN and the infinities. */
-static void reduced_function(int count, const double *x, double *result,
-                             void (*pair)(const double *restrict, double *restrict), double (*libm)(double))
+static inline void reduced_function(int count, const double *x, double *result,
+                                    void (*pair)(const double *restrict, double *restrict),
+                                    double (*libm)(double))
 {
     double lane[LANES], value[LANES];
     int start, k;
