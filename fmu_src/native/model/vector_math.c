@@ -3,8 +3,8 @@
  * Each kernel works on a pair of lanes, the two doubles of the baseline
  * vector registers (SSE2, NEON), with no branch on a lane's value: the cases
  * of a reduction are picked by selects, so that the loop over the pair is
- * straight-line code the compiler vectorises. A call takes its values in
- * passes of up to VECTOR_MATH_LANES, each as many pairs as it needs. The polynomials are fitted to the
+ * straight-line code the compiler vectorises. A call takes its values pair by
+ * pair, an odd count's last one with a zero. The polynomials are fitted to the
  * relative error by tools/vector_math_coefficients.py; each holds on its
  * reduced interval to better than 1e-17, so that the rounding of the few
  * operations after it sets the error. */
@@ -14,7 +14,6 @@
 #include <stdint.h>
 #include <string.h>
 
-#define LANES VECTOR_MATH_LANES
 #define PAIR 2
 
 /* The arctangent is reduced to |t| <= tan(π/8) by atan(y/x) = π/4 + atan((y − x)/(y + x)) and
@@ -35,9 +34,7 @@ static const double COS_COEFFICIENTS[] = {0.04166666666666659,    -0.00138888888
 
 /* π/4, π/2 and π, each as the nearest double and the rest. */
 static const double PI_4_HIGH = 0x1.921fb54442d18p-1, PI_4_LOW = 0x1.1a62633145c07p-55;
-static const double PI_2_HIGH = 0x1.921fb54442d18p+0, PI_2_LOW = 0x1.1a62633145c07p-54;
-static const double THREE_PI_4_HIGH = 0x1.2d97c7f3321d2p+1, THREE_PI_4_LOW = 0x1.a79394c9e8a0ap-54;
-static const double PI_HIGH = 0x1.921fb54442d18p+1, PI_LOW = 0x1.1a62633145c07p-53;
+static const double THREE_PI_4_HIGH = 0x1.2d97c7f3321d2p+1;
 
 /* π/2 in three parts, the first two of 33 bits, so that k·part is exact for |k| < 2^20: the
  * reduction x − k·π/2 of Cody and Waite, exact to far below the result's last bit within the limit. */
@@ -100,152 +97,174 @@ static double choose(uint64_t mask, double if_set, double otherwise)
     return double_of((bits_of(if_set) & mask) | (bits_of(otherwise) & ~mask));
 }
 
-/* atan(y/x) in [0, π/2] for y, x >= 0 not both zero nor both infinite, or π − atan(y/x) in the lanes
- * where ``left`` is set (x < 0 in atan2). Which reduction a lane takes is read from the signs of
- * x·tan(π/8) − y and y·tan(π/8) − x, whose rounding keeps the sign; the reflection negates the reduced
- * part and takes π less the offset, so that it costs no accuracy. */
-static inline void half_plane_angle(const double *restrict y, const double *restrict x,
-                                    const uint64_t *restrict left, double *restrict angle)
+/* All ones where the bits of a double x >= 0 are those of +0, else zero. */
+static uint64_t mask_where_zero(uint64_t bits) { return (uint64_t)0 - ((bits - 1) >> 63); }
+
+static double one_where(uint64_t mask) { return double_of(mask & bits_of(1.0)); }
+
+/* The angle in octants m·π/4 + atan(t) for |t| <= tan(π/8), with m·π/4 in two parts; m <= 4 is
+ * exact in m·PI_4_HIGH, and m·PI_4_LOW rounds to the rest of m·π/4. */
+static inline double octant_angle(double octants, double t)
 {
-    int k;
-    for (k = 0; k < PAIR; k++) {
-        uint64_t below = mask_where_not_negative(x[k] * TAN_PI_8 - y[k]);          /* y/x <= tan(π/8) */
-        uint64_t above = mask_where_not_negative(y[k] * TAN_PI_8 - x[k]) & ~below; /* y/x >= tan(3π/8) */
-        double numerator = choose(below, y[k], choose(above, -x[k], y[k] - x[k]));
-        double denominator = choose(below, x[k], choose(above, y[k], y[k] + x[k]));
-        double offset_high = choose(below, choose(left[k], PI_HIGH, 0.0),
-                                    choose(above, PI_2_HIGH, choose(left[k], THREE_PI_4_HIGH, PI_4_HIGH)));
-        double offset_low = choose(below, choose(left[k], PI_LOW, 0.0),
-                                   choose(above, PI_2_LOW, choose(left[k], THREE_PI_4_LOW, PI_4_LOW)));
-        double t = double_of(bits_of(numerator / denominator) ^ (left[k] & SIGN_BIT));
-        double t2 = t * t;
-        double tail = t * (t2 * atan_polynomial(t2));
-        angle[k] = offset_high + (t + (tail + offset_low));
-    }
+    double t2 = t * t;
+    double tail = t * (t2 * atan_polynomial(t2));
+    return octants * PI_4_HIGH + (t + (tail + octants * PI_4_LOW));
 }
 
-static int lanes_of_pass(int count, int start) { return count - start < LANES ? count - start : LANES; }
-
-static void half_plane_angles(int lanes, const double *y, const double *x, const uint64_t *left,
-                              double *angle)
+/* atan(y/x) for y, x >= 0 not both infinite (0 for 0/0), or π − atan(y/x) in the lanes where
+ * ``left`` is set (x < 0 in atan2). Which reduction a lane takes is read from the signs of
+ * x·tan(π/8) − y and y·tan(π/8) − x, whose rounding keeps the sign: t = y/x, (y − x)/(y + x) or
+ * −x/y in octant 0, 1 or 2. The reflection negates t and takes the octants from 4, so that it
+ * costs no accuracy. */
+static inline double half_plane_angle(double y, double x, uint64_t left)
 {
+    uint64_t below = mask_where_not_negative(x * TAN_PI_8 - y);          /* y/x <= tan(π/8) */
+    uint64_t above = mask_where_not_negative(y * TAN_PI_8 - x) & ~below; /* y/x >= tan(3π/8) */
+    double numerator = choose(below, y, choose(above, -x, y - x));
+    double denominator = choose(below, x, choose(above, y, y + x));
+    double octants = one_where(~below) + one_where(above);
+    /* 0/0 is the x axis: a zero divisor becomes the least subnormal */
+    double divisor = double_of(bits_of(denominator) + (mask_where_zero(bits_of(denominator)) & 1u));
+    double t = double_of(bits_of(numerator / divisor) ^ (left & SIGN_BIT));
+    return octant_angle(octants + one_where(left) * (4.0 - 2.0 * octants), t);
+}
+
+/* The pair kernels copy their two lanes in and out, so that result may be the argument array. */
+static inline void atan_pair(const double *x, double *result)
+{
+    double in[PAIR], out[PAIR];
     int k;
-    for (k = 0; k < lanes; k += PAIR)
-        half_plane_angle(y + k, x + k, left + k, angle + k);
+    for (k = 0; k < PAIR; k++)
+        in[k] = x[k];
+    for (k = 0; k < PAIR; k++) {
+        uint64_t sign = bits_of(in[k]) & SIGN_BIT;
+        out[k] = double_of(bits_of(half_plane_angle(double_of(bits_of(in[k]) ^ sign), 1.0, 0)) | sign);
+    }
+    for (k = 0; k < PAIR; k++)
+        result[k] = out[k];
 }
 
 void vector_atan(int count, const double *x, double *result)
 {
-    double magnitude[LANES], one[LANES], angle[LANES];
-    uint64_t right[LANES];
-    int start, k;
-    for (k = 0; k < LANES; k++) {
-        one[k] = 1.0;
-        right[k] = 0;
-    }
-    for (start = 0; start < count; start += LANES) {
-        int lanes = lanes_of_pass(count, start);
-        for (k = 0; k < lanes + (lanes & 1); k++) /* an odd count's last pair, filled with 0 */
-            magnitude[k] = k < lanes ? fabs(x[start + k]) : 0.0;
-        half_plane_angles(lanes, magnitude, one, right, angle);
-        for (k = 0; k < lanes; k++)
-            result[start + k] = double_of(bits_of(angle[k]) | (bits_of(x[start + k]) & SIGN_BIT));
+    int k;
+    for (k = 0; k + PAIR <= count; k += PAIR)
+        atan_pair(x + k, result + k);
+    if (k < count) { /* an odd count's last lane, paired with a zero */
+        double in[PAIR] = {x[k], 0.0}, out[PAIR];
+        atan_pair(in, out);
+        result[k] = out[0];
     }
 }
 
-/* atan2 as C99 has it: the sign of x, even of a zero, picks the half plane, the sign of y the half. */
-void vector_atan2(int count, const double *y, const double *x, double *result)
+static inline void atan2_pair(const double *y, const double *x, double *result)
 {
-    double opposite[LANES], adjacent[LANES], angle[LANES];
-    uint64_t left[LANES];
-    int start, k;
-    for (start = 0; start < count; start += LANES) {
-        int lanes = lanes_of_pass(count, start);
-        for (k = 0; k < lanes + (lanes & 1); k++) {
-            opposite[k] = k < lanes ? fabs(y[start + k]) : 0.0;
-            adjacent[k] = k < lanes ? fabs(x[start + k]) : 1.0;
-            left[k] = k < lanes ? ~mask_where_not_negative(x[start + k]) : 0;
-            if (opposite[k] == adjacent[k] && (opposite[k] == 0.0 || isinf(opposite[k]))) {
-                /* 0/0 lies on the x axis, ∞/∞ on the diagonal */
-                adjacent[k] = 1.0;
-                opposite[k] = opposite[k] == 0.0 ? 0.0 : 1.0;
-            }
-        }
-        half_plane_angles(lanes, opposite, adjacent, left, angle);
-        for (k = 0; k < lanes; k++)
-            result[start + k] = double_of(bits_of(angle[k]) | (bits_of(y[start + k]) & SIGN_BIT));
-    }
-}
-
-/* x = q·π/2 + r with |r| <= π/4: sin r, cos r and q mod 4 of each lane. */
-static inline void reduced_sin_cos(const double *restrict x, double *restrict sine, double *restrict cosine,
-                                   uint64_t *restrict quadrant)
-{
+    double opposite[PAIR], adjacent[PAIR], out[PAIR];
     int k;
     for (k = 0; k < PAIR; k++) {
-        double shifted = x[k] * TWO_OVER_PI + ROUNDING_SHIFT;
-        double q = shifted - ROUNDING_SHIFT;
-        double r = ((x[k] - q * PI_2_PART1) - q * PI_2_PART2) - q * PI_2_PART3;
-        double u = r * r;
-        quadrant[k] = bits_of(shifted) & 3u;
-        /* r's sign on the sum: the same for r != 0, and sin(−0) = −0, where −0 + 0 would give +0 */
-        sine[k] = double_of(bits_of(r + r * (u * sin_polynomial(u))) | (bits_of(r) & SIGN_BIT));
-        cosine[k] = 1.0 - (0.5 * u - u * (u * cos_polynomial(u)));
+        opposite[k] = y[k];
+        adjacent[k] = x[k];
     }
+    for (k = 0; k < PAIR; k++) {
+        uint64_t sign_y = bits_of(opposite[k]) & SIGN_BIT, sign_x = bits_of(adjacent[k]) & SIGN_BIT;
+        double angle =
+            half_plane_angle(double_of(bits_of(opposite[k]) ^ sign_y),
+                             double_of(bits_of(adjacent[k]) ^ sign_x), (uint64_t)0 - (sign_x >> 63));
+        out[k] = double_of(bits_of(angle) | sign_y);
+    }
+    for (k = 0; k < PAIR; k++)
+        result[k] = out[k];
+}
+
+/* atan2 as C99 has it: the sign of x, even of a zero, picks the half plane, the sign of y the half;
+ * ∞/∞ is a diagonal. */
+void vector_atan2(int count, const double *y, const double *x, double *result)
+{
+    int k;
+    for (k = 0; k + PAIR <= count; k += PAIR)
+        atan2_pair(y + k, x + k, result + k);
+    if (k < count) {
+        double opposite[PAIR] = {y[k], 0.0}, adjacent[PAIR] = {x[k], 1.0}, out[PAIR];
+        atan2_pair(opposite, adjacent, out);
+        result[k] = out[0];
+    }
+    for (k = 0; k < count; k++)
+        if (isinf(y[k]) && isinf(x[k]))
+            result[k] = copysign(signbit(x[k]) ? THREE_PI_4_HIGH : PI_4_HIGH, y[k]);
+}
+
+/* x = q·π/2 + r with |r| <= π/4: sin r, cos r and q mod 4 of a lane. */
+static inline void reduced_sin_cos(double x, double *sine, double *cosine, uint64_t *quadrant)
+{
+    double shifted = x * TWO_OVER_PI + ROUNDING_SHIFT;
+    double q = shifted - ROUNDING_SHIFT;
+    double r = ((x - q * PI_2_PART1) - q * PI_2_PART2) - q * PI_2_PART3;
+    double u = r * r;
+    *quadrant = bits_of(shifted) & 3u;
+    /* r's sign on the sum: the same for r != 0, and sin(−0) = −0, where −0 + 0 would give +0 */
+    *sine = double_of(bits_of(r + r * (u * sin_polynomial(u))) | (bits_of(r) & SIGN_BIT));
+    *cosine = 1.0 - (0.5 * u - u * (u * cos_polynomial(u)));
 }
 
 /* sin(q·π/2 + r) is ±sin r for even q, ±cos r for odd q; the sign flips for q mod 4 >= 2. */
-static inline void sine_pair(const double *restrict x, double *restrict value)
+static inline void sin_pair(const double *x, double *result)
 {
-    double sine[PAIR], cosine[PAIR];
-    uint64_t quadrant[PAIR];
+    double in[PAIR], out[PAIR];
     int k;
-    reduced_sin_cos(x, sine, cosine, quadrant);
+    for (k = 0; k < PAIR; k++)
+        in[k] = x[k];
     for (k = 0; k < PAIR; k++) {
-        uint64_t odd = (uint64_t)0 - (quadrant[k] & 1u);
-        value[k] = double_of(bits_of(choose(odd, cosine[k], sine[k])) ^ ((quadrant[k] & 2u) << 62));
+        double sine, cosine;
+        uint64_t quadrant, odd;
+        reduced_sin_cos(in[k], &sine, &cosine, &quadrant);
+        odd = (uint64_t)0 - (quadrant & 1u);
+        out[k] = double_of(bits_of(choose(odd, cosine, sine)) ^ ((quadrant & 2u) << 62));
     }
+    for (k = 0; k < PAIR; k++)
+        result[k] = out[k];
 }
 
 /* tan(q·π/2 + r) is tan r for even q, −1/tan r for odd q. */
-static inline void tangent_pair(const double *restrict x, double *restrict value)
+static inline void tan_pair(const double *x, double *result)
 {
-    double sine[PAIR], cosine[PAIR];
-    uint64_t quadrant[PAIR];
+    double in[PAIR], out[PAIR];
     int k;
-    reduced_sin_cos(x, sine, cosine, quadrant);
+    for (k = 0; k < PAIR; k++)
+        in[k] = x[k];
     for (k = 0; k < PAIR; k++) {
-        uint64_t odd = (uint64_t)0 - (quadrant[k] & 1u);
-        value[k] = choose(odd, -cosine[k], sine[k]) / choose(odd, sine[k], cosine[k]);
+        double sine, cosine;
+        uint64_t quadrant, odd;
+        reduced_sin_cos(in[k], &sine, &cosine, &quadrant);
+        odd = (uint64_t)0 - (quadrant & 1u);
+        out[k] = choose(odd, -cosine, sine) / choose(odd, sine, cosine);
     }
+    for (k = 0; k < PAIR; k++)
+        result[k] = out[k];
 }
 
-/* sin or tan over count values in passes: the lanes within the reduction limit by the pair kernel,
- * libm's function for the arguments beyond it, NaN and the infinities. */
+/* sin or tan of count values: the pair kernel, then libm's function where the argument is beyond the
+ * reduction limit, NaN or infinite. */
 static inline void reduced_function(int count, const double *x, double *result,
-                                    void (*pair)(const double *restrict, double *restrict),
-                                    double (*libm)(double))
+                                    void (*pair)(const double *, double *), double (*libm)(double))
 {
-    double lane[LANES], value[LANES];
-    int start, k;
-    for (start = 0; start < count; start += LANES) {
-        int lanes = lanes_of_pass(count, start);
-        for (k = 0; k < lanes + (lanes & 1); k++)
-            lane[k] = k < lanes && fabs(x[start + k]) <= VECTOR_MATH_REDUCTION_LIMIT ? x[start + k] : 0.0;
-        for (k = 0; k < lanes; k += PAIR)
-            pair(lane + k, value + k);
-        for (k = 0; k < lanes; k++)
-            result[start + k] =
-                fabs(x[start + k]) <= VECTOR_MATH_REDUCTION_LIMIT ? value[k] : libm(x[start + k]);
+    int k;
+    for (k = 0; k + PAIR <= count; k += PAIR)
+        pair(x + k, result + k);
+    if (k < count) {
+        double in[PAIR] = {x[k], 0.0}, out[PAIR];
+        pair(in, out);
+        result[k] = out[0];
     }
+    for (k = 0; k < count; k++)
+        if (!(fabs(x[k]) <= VECTOR_MATH_REDUCTION_LIMIT))
+            result[k] = libm(x[k]);
 }
 
 void vector_sin(int count, const double *x, double *result)
 {
-    reduced_function(count, x, result, sine_pair, sin);
+    reduced_function(count, x, result, sin_pair, sin);
 }
 
 void vector_tan(int count, const double *x, double *result)
 {
-    reduced_function(count, x, result, tangent_pair, tan);
+    reduced_function(count, x, result, tan_pair, tan);
 }

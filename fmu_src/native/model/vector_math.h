@@ -18,14 +18,11 @@
 #ifndef COMBINED_SLIP_VECTOR_MATH_H
 #define COMBINED_SLIP_VECTOR_MATH_H
 
-/* Values taken together by one pass of a kernel; longer arrays go in passes. */
-#define VECTOR_MATH_LANES 8
-
 /* |x| up to which sin and tan reduce by π/2 themselves (Cody and Waite's
  * three-part π/2); beyond, a lane takes libm's function. */
 #define VECTOR_MATH_REDUCTION_LIMIT 1e5
 
-/* result[k] = atan(x[k]) for k < count; result may be x. */
+/* result[k] = atan(x[k]) for k < count; result may be x, in each of these. */
 void vector_atan(int count, const double *x, double *result);
 /* result[k] = atan2(y[k], x[k]) for k < count. */
 void vector_atan2(int count, const double *y, const double *x, double *result);
