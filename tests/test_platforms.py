@@ -322,3 +322,110 @@ def test_the_aarch64_library_reproduces_the_vectors_under_qemu(every_platform, t
     assert done.returncode == 0, done.stderr[-4000:]
     difference = check_vectors(done.stdout, expected, points)
     print(f"aarch64-linux under qemu: largest relative difference {difference:.3g}")
+
+
+# ---- The same bits on every platform where model/vector_math.c replaces libm ----
+
+
+def reads_a_tir_file(group):
+    parameters = group["parameters"]
+    return bool(parameters.get("tir_file")) or bool(parameters.get("tir_resource"))
+
+
+def magic_formula_lines(output):
+    """The output lines of the points of the groups whose curves are the Magic Formula, not a .tir file."""
+    lines = iter(output.splitlines())
+    kept = []
+    for group in VECTORS["groups"]:
+        group_lines = [next(lines) for _ in vectors.group_points(VECTORS, group)]
+        if not reads_a_tir_file(group):
+            kept += group_lines
+    return kept
+
+
+def linux64_vectors(every_platform, tmp_path):
+    host = tmp_path / "host"
+    subprocess.run(
+        [
+            "gcc",
+            *HOST_FLAGS,
+            "-I",
+            str(every_platform.sources),
+            "-o",
+            str(host),
+            str(HOST_SOURCE),
+            "-ldl",
+            "-lm",
+        ],
+        check=True,
+    )
+    done = subprocess.run(
+        [
+            str(host),
+            "vectors",
+            str(every_platform.library["linux64"]),
+            every_platform.guid,
+            every_platform.resources.as_uri(),
+            str(tmp_path / "vectors.txt"),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=600,
+    )
+    return done.stdout
+
+
+def test_the_magic_formula_vectors_have_the_same_bits_on_win64_aarch64_and_linux64(every_platform, tmp_path):
+    """The Magic Formula's atan and sin, the slips' atan2 and tan are the project's own kernels, so that the
+    platforms' C runtimes (the UCRT's libm differs from glibc's by up to 1.4e-12) no longer enter these
+    groups; a .tir file's curves still take libm's functions."""
+    needs("wine", QEMU)
+    if not (AARCH64_SYSROOT / "lib" / "libc.so.6").is_file():
+        pytest.skip(f"no aarch64 glibc in {AARCH64_SYSROOT} (apt-get install libc6-arm64-cross)")
+    vector_script(tmp_path / "vectors.txt")
+    linux64 = magic_formula_lines(linux64_vectors(every_platform, tmp_path))
+    windows_host = cross_host(every_platform, "x86_64-windows-gnu", tmp_path / "host.exe")
+    environment = dict(
+        os.environ, WINEPREFIX=str(tmp_path / "wine"), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml="
+    )
+    environment.pop("DISPLAY", None)
+    win64 = subprocess.run(
+        [
+            "wine",
+            str(windows_host),
+            "vectors",
+            windows_path(every_platform.library["win64"]),
+            every_platform.guid,
+            "file:///" + windows_path(every_platform.resources).replace("\\", "/"),
+            windows_path(tmp_path / "vectors.txt"),
+        ],
+        capture_output=True,
+        text=True,
+        env=environment,
+        check=True,
+        timeout=600,
+    )
+    aarch64_host = cross_host(
+        every_platform, f"aarch64-linux-gnu.{platforms.AARCH64_GLIBC}", tmp_path / "arm"
+    )
+    aarch64 = subprocess.run(
+        [
+            QEMU,
+            "-L",
+            str(AARCH64_SYSROOT),
+            str(aarch64_host),
+            "vectors",
+            str(every_platform.library["aarch64-linux"]),
+            every_platform.guid,
+            every_platform.resources.as_uri(),
+            str(tmp_path / "vectors.txt"),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=600,
+    )
+    assert len(linux64) > 0.8 * sum(len(vectors.group_points(VECTORS, g)) for g in VECTORS["groups"])
+    assert magic_formula_lines(win64.stdout) == linux64
+    assert magic_formula_lines(aarch64.stdout) == linux64
