@@ -92,8 +92,8 @@ typedef struct {
     double offset_x, offset_y, offset_z;
 } Curves;
 
-/* The slip at which the adhesion curve of _longitudinal_curves reads F0x: −F0x(−λ/(1 − 2λ)) for λ < 0, (108).
- */
+/* The slip at which the adhesion curve of _longitudinal_curves reads F0x: −F0x(−λ/(1 − 2λ)) for λ < 0,
+ * (108). */
 static double adhesion_curve_slip(const Curves *curves, double lam0)
 {
     if (!curves->model->driving_correction)
@@ -156,12 +156,13 @@ static void evaluate_curves(const PureSlip *pure, double load, CurveBatch *batch
 
 /* `lateral_curve` of _evaluate_block: the α0 of each variant the evaluation uses (adhesion, sliding and
  * the region-invariant slip of the moment), once each, and F0y(α0) less F0y(0). */
+#define LATERAL_CURVES 3
 typedef struct {
     int count;
-    EquivalentSlip variant[3];
-    LateralPureSlip slip[3];
-    int value_index[3]; /* of F0y(α0) in the curve batch */
-    double force[3];
+    EquivalentSlip variant[LATERAL_CURVES];
+    LateralPureSlip slip[LATERAL_CURVES];
+    int value_index[LATERAL_CURVES]; /* of F0y(α0) in the curve batch */
+    double force[LATERAL_CURVES];
 } LateralCurves;
 
 static int lateral_index(LateralCurves *lateral, const Curves *curves, EquivalentSlip variant,
@@ -179,7 +180,7 @@ static int lateral_index(LateralCurves *lateral, const Curves *curves, Equivalen
 /* The lateral slips of the variants, their angles in one batch, and their F0y asked of ``batch``. */
 static void lateral_slips(LateralCurves *lateral, CurveBatch *batch)
 {
-    LateralPureSlip *slips[3];
+    LateralPureSlip *slips[LATERAL_CURVES];
     int k;
     for (k = 0; k < lateral->count; k++)
         slips[k] = &lateral->slip[k];
