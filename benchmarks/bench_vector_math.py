@@ -26,7 +26,7 @@ def compile_program(folder):
     """The ulp program of tests/c, compiled into ``folder``."""
     program = Path(folder) / "vector_math_ulp"
     subprocess.run(
-        ["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-D_POSIX_C_SOURCE=200809L", "-I",
+        ["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-I",
          str(NATIVE), "-o", str(program), str(PROGRAM), str(NATIVE / "model" / "vector_math.c"), "-lm"],
         check=True,
     )  # fmt: skip

@@ -1,16 +1,22 @@
 /* The error of the kernels of model/vector_math.h against libm, in units in
- * the last place of libm's result, over COUNT (rounded up to a multiple of 60000) pseudo-random arguments per
- * domain (a fixed xorshift sequence, so that each run draws the same):
+ * the last place of libm's result, over COUNT pseudo-random arguments per
+ * domain (COUNT rounded up to whole chunks of 60000; a fixed xorshift
+ * sequence, so that each run draws the same):
  *
  *   vector_math_ulp COUNT
  *       one line per function and domain: "NAME DOMAIN max_ulp MAX mean_ulp
- *       MEAN worst_argument X [Y] ns_per_value NS libm NS"
+ *       MEAN worst_argument X [Y] ns_per_value NS libm NS", the times in
+ *       CPU time of this thread
  *   vector_math_ulp special
  *       "NAME Y X OURS LIBM" (%a) at the signed zeros, the infinities and
  *       NaN, each function of a batch of them
  *
- * Exit status 0. Compiled with the
- * model's sources (-I fmu_src/native model/vector_math.c). */
+ * Exit status 0. Compiled with the model's sources:
+ *   gcc -std=c99 -O2 -D_POSIX_C_SOURCE=200809L -I fmu_src/native tests/c/vector_math_ulp.c \
+ *       fmu_src/native/model/vector_math.c -lm
+ * (benchmarks/bench_vector_math.py does it). */
+#define _POSIX_C_SOURCE 200809L
+
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
