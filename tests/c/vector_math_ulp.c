@@ -12,7 +12,7 @@
  *       NaN, each function of a batch of them
  *
  * Exit status 0. Compiled with the model's sources:
- *   gcc -std=c99 -O2 -D_POSIX_C_SOURCE=200809L -I fmu_src/native tests/c/vector_math_ulp.c \
+ *   gcc -std=c99 -O2 -I fmu_src/native tests/c/vector_math_ulp.c \
  *       fmu_src/native/model/vector_math.c -lm
  * (benchmarks/bench_vector_math.py does it). */
 #define _POSIX_C_SOURCE 200809L
