@@ -241,30 +241,38 @@ static inline void tan_pair(const double *x, double *result)
         result[k] = out[k];
 }
 
-/* sin or tan of count values: the pair kernel, then libm's function where the argument is beyond the
- * reduction limit, NaN or infinite. */
-static inline void reduced_function(int count, const double *x, double *result,
-                                    void (*pair)(const double *, double *), double (*libm)(double))
+/* Arguments beyond the reduction limit, NaN and the infinities: libm's function. */
+static void beyond_the_reduction(int count, const double *x, double *result, double (*libm)(double))
 {
     int k;
-    for (k = 0; k + PAIR <= count; k += PAIR)
-        pair(x + k, result + k);
-    if (k < count) {
-        double in[PAIR] = {x[k], 0.0}, out[PAIR];
-        pair(in, out);
-        result[k] = out[0];
-    }
     for (k = 0; k < count; k++)
         if (!(fabs(x[k]) <= VECTOR_MATH_REDUCTION_LIMIT))
             result[k] = libm(x[k]);
 }
 
+/* vector_sin and vector_tan spell the same loop out, so that each pair kernel is inlined. */
 void vector_sin(int count, const double *x, double *result)
 {
-    reduced_function(count, x, result, sin_pair, sin);
+    int k;
+    for (k = 0; k + PAIR <= count; k += PAIR)
+        sin_pair(x + k, result + k);
+    if (k < count) { /* an odd count's last lane, paired with a zero */
+        double in[PAIR] = {x[k], 0.0}, out[PAIR];
+        sin_pair(in, out);
+        result[k] = out[0];
+    }
+    beyond_the_reduction(count, x, result, sin);
 }
 
 void vector_tan(int count, const double *x, double *result)
 {
-    reduced_function(count, x, result, tan_pair, tan);
+    int k;
+    for (k = 0; k + PAIR <= count; k += PAIR)
+        tan_pair(x + k, result + k);
+    if (k < count) {
+        double in[PAIR] = {x[k], 0.0}, out[PAIR];
+        tan_pair(in, out);
+        result[k] = out[0];
+    }
+    beyond_the_reduction(count, x, result, tan);
 }

@@ -14,24 +14,27 @@ static void magic_formula_curves(const void *data, int count, const PureSlipCurv
                                  double Fz, double *value)
 {
     const MagicFormulaTire *tire = data;
-    const MagicFormula *channel[PURE_SLIP_BATCH];
+    double C[PURE_SLIP_BATCH], E[PURE_SLIP_BATCH], peak[PURE_SLIP_BATCH];
     double bx[PURE_SLIP_BATCH] = {0.0}, angle[PURE_SLIP_BATCH];
     int k;
     for (k = 0; k < count; k++) {
-        channel[k] = curve[k] == CURVE_FX0 ? &tire->x : curve[k] == CURVE_FY0 ? &tire->y : &tire->z;
-        bx[k] = channel[k]->B * slip[k];
+        const MagicFormula *mf = curve[k] == CURVE_FX0   ? &tire->x
+                                 : curve[k] == CURVE_FY0 ? &tire->y
+                                                         : &tire->z;
+        C[k] = mf->C;
+        E[k] = mf->E;
+        peak[k] = mf->D * Fz;
+        bx[k] = mf->B * slip[k];
     }
     vector_atan(count, bx, angle);
     for (k = 0; k < count; k++)
-        angle[k] = bx[k] - channel[k]->E * (bx[k] - angle[k]);
+        angle[k] = bx[k] - E[k] * (bx[k] - angle[k]);
     vector_atan(count, angle, angle);
     for (k = 0; k < count; k++)
-        angle[k] = channel[k]->C * angle[k];
+        angle[k] = C[k] * angle[k];
     vector_sin(count, angle, angle);
-    for (k = 0; k < count; k++) {
-        double force = (channel[k]->D * Fz) * angle[k];
-        value[k] = curve[k] == CURVE_MZ0 ? force : -force;
-    }
+    for (k = 0; k < count; k++)
+        value[k] = curve[k] == CURVE_MZ0 ? peak[k] * angle[k] : -(peak[k] * angle[k]);
 }
 
 static double magic_formula_curve(const void *data, PureSlipCurve curve, double slip, double Fz)
