@@ -241,7 +241,7 @@ def test_model_exchange_rejects_co_simulation_calls_and_bad_state_vectors(model)
     assert "fmi2DoStep must not be called in event mode" in fmu.messages[-1]
     with pytest.raises(FMICallException):
         get_vector(fmu.getDerivatives, 3)
-    assert "nx = 3, this FMU has 2 continuous states" in fmu.messages[-1]
+    assert "fmi2GetDerivatives: nx is 3, must be 2" in fmu.messages[-1]
     fmu.enterContinuousTimeMode()
     with pytest.raises(FMICallException):
         fmu.setReal([vr["lambda_relaxed"]], [0.3])  # a state is set with fmi2SetContinuousStates

@@ -699,7 +699,7 @@ def test_deserialising_makes_a_new_state_and_leaves_the_given_one(raw):
         assert tire.FreeFMUstate(ctypes.byref(state)) == OK
 
 
-HEADER = 8 + 4 + 8  # format tag, version, total size
+HEADER = 8 + 4 + 8  # format tag, version, total size; then the GUID, interface type, phase and time
 
 
 def corrupt(data, case):
@@ -710,19 +710,34 @@ def corrupt(data, case):
     if case == "format tag":
         return b"X" + data[1:]
     if case == "version":
-        return data[:8] + struct.pack("=I", 2) + data[12:]
+        return data[:8] + struct.pack("=I", struct.unpack_from("=I", data, 8)[0] + 1) + data[12:]
     if case == "size field":
         return data[:12] + struct.pack("=Q", len(data) + 8) + data[20:]
     if case == "guid":
         return data[: HEADER + 1] + bytes([data[HEADER + 1] ^ 1]) + data[HEADER + 2 :]
-    if case == "phase":
-        offset = HEADER + len(data[HEADER:].split(b"}", 1)[0]) + 1
-        return data[:offset] + struct.pack("=i", 64) + data[offset + 4 :]
+    offset = HEADER + len(data[HEADER:].split(b"}", 1)[0]) + 1  # the interface type
+    if case == "interface type":
+        return data[:offset] + struct.pack("=i", 2) + data[offset + 4 :]
+    if case == "phase":  # no phase, or one that does not fit an initialised co-simulation instance
+        return data[:offset] + data[offset : offset + 4] + struct.pack("=i", 3) + data[offset + 8 :]
+    if case == "model-exchange phase":
+        return data[:offset] + data[offset : offset + 4] + struct.pack("=i", 4) + data[offset + 8 :]
     raise ValueError(case)
 
 
 @pytest.mark.parametrize(
-    "case", ["truncated", "extra byte", "format tag", "version", "size field", "guid", "phase"]
+    "case",
+    [
+        "truncated",
+        "extra byte",
+        "format tag",
+        "version",
+        "size field",
+        "guid",
+        "interface type",
+        "phase",
+        "model-exchange phase",
+    ],
 )
 def test_corrupted_serialised_states_are_rejected(raw, case):
     tire = relaxing(raw)
@@ -951,7 +966,8 @@ def test_the_native_readme_names_every_source_file():
     for stem, suffixes in re.findall(r"^\| `([\w/]+)\.(\{[ch],[ch]\}|c|h)` \|", readme, flags=re.MULTILINE):
         listed |= {f"{stem}.{suffix}" for suffix in suffixes.strip("{}").split(",")}
     layers = [build_native.source_files(layer) for layer in build_native.FMI_LAYERS]
-    assert listed == {path.as_posix() for files in layers for path in files}
+    shipped = {path.as_posix() for files in layers for path in files}
+    assert listed == shipped | set(build_native.PLAIN_STATE_FILES)
 
 
 def test_a_stale_variable_table_is_found_and_refused(tmp_path, monkeypatch):

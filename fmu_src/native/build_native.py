@@ -39,6 +39,8 @@ GENERATED_SOURCE = "fmi/variables.c"
 # other units, whose FMUs build_unit makes.
 TIRE_UNIT_FILES = ("fmi/cosim.c", "fmi/cosim.h", "fmi/tire_unit.c", GENERATED_HEADER, GENERATED_SOURCE)
 OTHER_UNITS = ("vehicle",)
+# The files of fmi/ that only the other units use: the state functions of a plain fixed-size state.
+PLAIN_STATE_FILES = ("fmi/plain_state.c", "fmi/plain_state.h")
 PLATFORM = "linux64"
 FMI3_PLATFORM = "x86_64-linux"  # FMI 3.0 names binaries folders by platform tuple
 # The files of each FMI layer; an FMU ships and compiles its own layer only.
@@ -439,7 +441,7 @@ def source_files(layer="fmi2"):
         path.relative_to(NATIVE)
         for path in NATIVE.rglob("*")
         if path.suffix in (".c", ".h")
-        and path.relative_to(NATIVE).as_posix() not in others
+        and path.relative_to(NATIVE).as_posix() not in (*others, *PLAIN_STATE_FILES)
         and path.relative_to(NATIVE).parts[0] not in OTHER_UNITS
     )
 

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fmi/plain_state.h"
 #include "fmi/unit.h"
 #include "vehicle/driver.h"
 
@@ -150,13 +151,7 @@ UnitStatus unit_step(Unit *unit, double step_size)
     return UNIT_OK;
 }
 
-UnitState *unit_state_get(const Unit *unit)
-{
-    UnitState *state = malloc(sizeof *state);
-    if (state)
-        *state = unit->values;
-    return state;
-}
+UnitState *unit_state_get(const Unit *unit) { return plain_state_copy(&unit->values, sizeof unit->values); }
 
 UnitStatus unit_state_set(Unit *unit, const UnitState *state)
 {
@@ -183,15 +178,5 @@ void unit_state_serialize(const UnitState *state, unsigned char *bytes)
 
 UnitState *unit_state_deserialize(const unsigned char *bytes, size_t size, char *message, size_t message_size)
 {
-    UnitState *state;
-    if (size != sizeof *state) {
-        snprintf(message, message_size, "a driver state has %zu bytes, not %zu", sizeof *state, size);
-        return NULL;
-    }
-    if (!(state = malloc(sizeof *state))) {
-        snprintf(message, message_size, "out of memory");
-        return NULL;
-    }
-    memcpy(state, bytes, sizeof *state);
-    return state;
+    return plain_state_deserialize(bytes, size, sizeof(UnitState), "a driver", message, message_size);
 }
