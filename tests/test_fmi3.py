@@ -412,6 +412,40 @@ def test_model_exchange_state_round_trips_through_serialisation_and_not_into_cos
             fmu.freeInstance()
 
 
+@pytest.mark.parametrize("shortfall", [1, 0, -1])
+def test_serialisation_fails_into_a_buffer_smaller_than_the_state_and_writes_nothing_past_it(
+    unpacked, shortfall
+):
+    """FMI 3.0: serializedState has ``size`` bytes; fewer than the state needs is fmi3Error."""
+    guard = 64
+    log = Log()
+    cs = open_fmu(unpacked, fmi3.FMU3Slave, log.__call__)
+    try:
+        cs.exitInitializationMode()
+        state = cs.getFMUState()
+        needed = ctypes.c_size_t()
+        cs.fmi3SerializedFMUStateSize(cs.component, state, ctypes.byref(needed))
+        given = needed.value - shortfall
+        memory = (ctypes.c_uint8 * (given + guard))(*([0xA5] * (given + guard)))
+        serialize = cs.dll.fmi3SerializeFMUState  # unchecked: the status is what is tested
+        serialize.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t]
+        serialize.restype = ctypes.c_int
+        status = serialize(cs.component, state, memory, given)
+        assert bytes(memory)[given:] == b"\xa5" * guard
+        if shortfall > 0:
+            assert status == ERROR
+            assert bytes(memory)[:given] == b"\xa5" * given
+            assert f"{given} bytes given, the state needs {needed.value}" in log.messages(ERROR)[-1]
+        else:
+            assert status == 0
+            copy = cs.deserializeFMUState(bytes(memory)[: needed.value])
+            cs.setFMUState(copy)
+            cs.freeFMUState(copy)
+        cs.freeFMUState(state)
+    finally:
+        cs.freeInstance()
+
+
 # ---- The C host: Model Exchange and Co-Simulation without Python, valgrind ----
 
 

@@ -749,6 +749,32 @@ def test_corrupted_serialised_states_are_rejected(raw, case):
     assert tire.FreeFMUstate(ctypes.byref(state)) == OK
 
 
+GUARD = 64  # bytes after the buffer given to the serialisation, which must stay untouched
+
+
+@pytest.mark.parametrize("shortfall", [1, 0, -1])
+def test_serialisation_fails_into_a_buffer_smaller_than_the_state_and_writes_nothing_past_it(raw, shortfall):
+    """FMI 2.0: serializedState has ``size`` bytes; fewer than the state needs is fmi2Error."""
+    tire = relaxing(raw)
+    state = tire.state()
+    needed = ctypes.c_size_t()
+    assert tire.SerializedFMUstateSize(state, ctypes.byref(needed)) == OK
+    given = needed.value - shortfall
+    memory = ctypes.create_string_buffer(b"\xa5" * (given + GUARD), given + GUARD)
+    status = tire.SerializeFMUstate(state, memory, given)
+    assert memory.raw[given:] == b"\xa5" * GUARD
+    if shortfall > 0:
+        assert status == ERROR
+        assert memory.raw[:given] == b"\xa5" * given  # nothing written at all
+        assert f"{given} bytes given, the state needs {needed.value}" in tire.messages(ERROR)[-1]
+    else:
+        assert status == OK
+        status, copy = tire.deserialize(memory.raw[: needed.value])
+        assert status == OK and tire.SetFMUstate(copy) == OK
+        assert tire.FreeFMUstate(ctypes.byref(copy)) == OK
+    assert tire.FreeFMUstate(ctypes.byref(state)) == OK
+
+
 def test_fixed_parameters_cannot_change_after_initialisation(raw):
     tire = raw()
     tire.start(adhesion=2)  # fine before the end of initialisation
