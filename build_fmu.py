@@ -2,8 +2,9 @@
 
     python build_fmu.py            # all three FMUs
     python build_fmu.py --python   # only dist/CombinedSlipTire.fmu (pythonfmu)
-    python build_fmu.py --native   # only dist/CombinedSlipTireNative.fmu (C, gcc)
-    python build_fmu.py --native3  # only dist/CombinedSlipTireNative3.fmu (C, gcc, FMI 3.0)
+    python build_fmu.py --native   # only dist/CombinedSlipTireNative.fmu (C: zig, or gcc without it)
+    python build_fmu.py --native3  # only dist/CombinedSlipTireNative3.fmu (C, FMI 3.0)
+    python build_fmu.py --platforms all   # the C FMUs for linux64, win64, darwin64 and aarch64-linux
     python build_fmu.py --update-description   # rewrite the checked-in descriptions, the README's tables and
                                                # the native variable table fmu_src/native/fmi/variables.{h,c}
 

@@ -1,10 +1,10 @@
 """Build the combined-slip tire FMUs from one interface declaration.
 
     combined-slip-build-fmu --dist FOLDER            # all three FMUs into FOLDER (default: ./dist)
-    combined-slip-build-fmu --native --dist FOLDER   # only CombinedSlipTireNative.fmu (C, gcc)
-    combined-slip-build-fmu --platforms all          # CombinedSlipTireNative.fmu also for win64, darwin64
-                                                     # and aarch64-linux (zig, the cross extra)
-    combined-slip-build-fmu --native3 --dist FOLDER  # only CombinedSlipTireNative3.fmu (C, gcc, FMI 3.0)
+    combined-slip-build-fmu --native --dist FOLDER   # only CombinedSlipTireNative.fmu (C)
+    combined-slip-build-fmu --platforms all          # both C FMUs also for win64, darwin64 and
+                                                     # aarch64-linux (zig, the cross extra)
+    combined-slip-build-fmu --native3 --dist FOLDER  # only CombinedSlipTireNative3.fmu (C, FMI 3.0)
     combined-slip-build-fmu --python --dist FOLDER   # only CombinedSlipTire.fmu (pythonfmu)
     python -m combined_slip.build ...                # the same
     python build_fmu.py ...                          # the same, from a checkout, into its dist/
@@ -205,9 +205,10 @@ def native_builder():
 
 
 def build_native(dist=DIST, platforms="linux64"):
-    """dist/CombinedSlipTireNative.fmu: the C model, compiled with gcc for linux64 and zig for the others.
+    """dist/CombinedSlipTireNative.fmu: the C model behind the FMI 2.0 layer, compiled with zig (gcc for
+    linux64 when zig is not installed).
 
-    ``platforms`` is "all" or a comma list of platform folders (fmu_src/native/platforms.py).
+    ``platforms`` is "all" or a comma list of FMI 2.0 platform folders (fmu_src/native/platforms.py).
     """
     builder = native_builder()
     from platforms import select
@@ -215,12 +216,21 @@ def build_native(dist=DIST, platforms="linux64"):
     return builder.build(dist, NATIVE_IDENTIFIER, python_description(), tir_resources(), select(platforms))
 
 
-def build_native3(dist=DIST):
-    """dist/CombinedSlipTireNative3.fmu: the same C model behind the FMI 3.0 layer."""
+def build_native3(dist=DIST, platforms="linux64"):
+    """dist/CombinedSlipTireNative3.fmu: the same C model behind the FMI 3.0 layer, for the same
+    ``platforms`` as build_native (darwin64 gives x86_64-darwin and aarch64-darwin)."""
     description = fmi3_description()
     check_description(description, CHECKED_IN_3)
-    return native_builder().build_fmi3(
-        dist, NATIVE_IDENTIFIER, description, interface.terminals_and_icons(), tir_resources()
+    from platforms import select
+
+    builder = native_builder()
+    return builder.build_fmi3(
+        dist,
+        NATIVE_IDENTIFIER,
+        description,
+        interface.terminals_and_icons(),
+        tir_resources(),
+        select(platforms),
     )
 
 
@@ -241,7 +251,7 @@ def main(argv=None, default_dist=DIST):
     parser.add_argument(
         "--platforms",
         default="linux64",
-        help="binaries of the native FMU: all, or a comma list of linux64, win64, darwin64, aarch64-linux "
+        help="binaries of the native FMUs: all, or a comma list of linux64, win64, darwin64, aarch64-linux "
         "(default: linux64; the others need the cross extra)",
     )
     parser.add_argument(
@@ -269,7 +279,7 @@ def main(argv=None, default_dist=DIST):
     if args.native or every:
         built.append(build_native(args.dist, args.platforms))
     if args.native3 or every:
-        built.append(build_native3(args.dist))
+        built.append(build_native3(args.dist, args.platforms))
     for fmu in built:
         print(f"built {fmu}")
     return 0

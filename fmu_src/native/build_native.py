@@ -1,14 +1,18 @@
-"""Build the native combined-slip FMU: the C sources of this folder, with the
-variable table fmi/variables.{h,c} generated from combined_slip.fmi.interface,
-compiled with gcc for the host and zig for the other platforms (platforms.py).
+"""Build the native FMUs: the C sources of this folder, with the variable
+table fmi/variables.{h,c} generated from combined_slip.fmi.interface,
+compiled for each platform of platforms.py (zig; gcc for linux64 without it).
 
-    build(dist, model_identifier, reference_description, tir_resources, platforms) -> Path
+    build(dist, model_identifier, reference_description, tir_resources, platforms) -> Path   FMI 2.0 tire
+    build_fmi3(dist, model_identifier, description, terminals_and_icons, tir_resources, platforms)
+    build_unit(dist, declaration, unit_files, platforms) -> Path   another unit's FMI 2.0 FMU
     write_interface(model_identifier)  # rewrite the checked-in fmi/variables.{h,c}
 
-The FMU holds binaries/linux64/<model_identifier>.so and, when asked, the
-win64, darwin64 and aarch64-linux libraries, the sources/ it was
+All three go through one path (package): stage the sources of one FMI layer,
+compile them for every platform asked for, write the archive. An FMU holds
+binaries/linux64/<model_identifier>.so (FMI 3.0: binaries/x86_64-linux/)
+and, when asked, the other platforms' libraries, the sources/ it was
 compiled from (the folders of this one; they compile on their own with
-``-I sources``: the binary is built from that very folder), the .tir
+``-I sources``: the binaries are built from that very folder), the .tir
 resources, and a modelDescription.xml that must equal the pythonfmu FMU's
 except for the fields that name the binary.
 """
@@ -18,7 +22,6 @@ import math
 import platform
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 import zipfile
@@ -28,7 +31,7 @@ from xml.etree import ElementTree
 NATIVE = Path(__file__).resolve().parent
 sys.path.insert(0, str(NATIVE.parent))
 
-from platforms import HOST, compile_library, host_compiler, zig_version  # noqa: E402
+from platforms import HOST, PLATFORMS, compile_library, compile_slices, compilers, zig_available  # noqa: E402
 
 from combined_slip.fmi import cosim, interface  # noqa: E402
 from combined_slip.model.rules import Between, Bound, OneOf  # noqa: E402
@@ -41,8 +44,6 @@ TIRE_UNIT_FILES = ("fmi/cosim.c", "fmi/cosim.h", "fmi/tire_unit.c", GENERATED_HE
 OTHER_UNITS = ("vehicle",)
 # The files of fmi/ that only the other units use: the state functions of a plain fixed-size state.
 PLAIN_STATE_FILES = ("fmi/plain_state.c", "fmi/plain_state.h")
-PLATFORM = "linux64"
-FMI3_PLATFORM = "x86_64-linux"  # FMI 3.0 names binaries folders by platform tuple
 # The files of each FMI layer; an FMU ships and compiles its own layer only.
 FMI_LAYERS = {"fmi2": ("fmi/fmi2.c", "fmi/fmi2_api.h"), "fmi3": ("fmi/fmi3.c", "fmi/fmi3_api.h")}
 
@@ -479,50 +480,61 @@ def c_files(sources):
 
 
 def _generation_tool(platforms=(HOST,)):
-    version = subprocess.run([host_compiler(), "-dumpfullversion"], capture_output=True, text=True)
-    compilers = [f"{host_compiler()} {version.stdout.strip()}"]
-    if any(target.cross for target in platforms):
-        compilers.append(f"zig {zig_version()}")
-    return f"combined-slip {interface.VERSION} build_native.py with {' and '.join(compilers)}"
+    return f"combined-slip {interface.VERSION} build_native.py with {' and '.join(compilers(platforms))}"
 
 
 def _check_platform():
     if platform.system() != "Linux" or platform.machine() not in ("x86_64", "AMD64"):
         raise RuntimeError(
-            f"the native FMU builds for {PLATFORM} only, not {platform.system()} {platform.machine()}"
+            f"the native FMU builds on Linux x86-64 only, not {platform.system()} {platform.machine()}"
         )
 
 
-def _stage(staging, layer, library_name):
-    """Copy the sources of ``layer`` into staging/sources and compile them; (sources, library)."""
-    sources = staging / "sources"
-    sources.mkdir()
-    for path in source_files(layer):
+def _copy_sources(sources, files):
+    """Copy ``files`` (paths relative to this folder) into the folder ``sources``."""
+    for path in files:
         (sources / path).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(NATIVE / path, sources / path)
-    library = staging / library_name
-    compile_library(HOST, sources, c_files(sources), library)
-    return sources, library
 
 
-def _write_fmu(
-    fmu, description, library, platform_folder, sources, tir_resources, extra_files=(), binaries=()
-):
-    """The FMU archive: description, binary, sources, resources, ``extra_files`` [(name, text)] and the
-    other platforms' ``binaries`` [(path, name)]."""
-    fmu.parent.mkdir(parents=True, exist_ok=True)
-    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
-        archive.writestr("modelDescription.xml", description)
-        archive.write(library, f"binaries/{platform_folder}/{library.name}")
-        for path, name in binaries:
-            archive.write(path, name)
-        for path in sorted(sources.rglob("*")):
-            if path.is_file():
-                archive.write(path, f"sources/{path.relative_to(sources).as_posix()}")
-        for path, name in tir_resources:
-            archive.write(path, f"resources/{name}")
-        for name, text in extra_files:
-            archive.writestr(name, text)
+def _binaries(layer, platforms, sources, scratch, name):
+    """Compile ``sources`` for each of ``platforms``: [(library, its name in the FMU)], the host's first.
+    FMI 2.0 has one folder per platform (macOS: a universal file), FMI 3.0 one per architecture."""
+    binaries = []
+    for target in sorted(platforms, key=lambda p: p is not HOST):
+        folder = scratch / target.name
+        folder.mkdir()
+        if layer == "fmi3":
+            slices = compile_slices(target, sources, c_files(sources), folder, name)
+            binaries += [(path, f"binaries/{fmi3_folder}/{path.name}") for path, fmi3_folder in slices]
+        else:
+            library = folder / f"{name}{target.suffix}"
+            compile_library(target, sources, c_files(sources), library)
+            binaries.append((library, f"binaries/{target.name}/{library.name}"))
+    return binaries
+
+
+def package(dist, name, layer, sources, description, platforms, tir_resources=(), extra_files=()):
+    """dist/<name>.fmu of the staged ``sources``: ``description`` (text, or a function of the C files),
+    the binaries of ``platforms``, the .tir resources [(path, name)] and ``extra_files`` [(name, text)]."""
+    _check_platform()
+    with tempfile.TemporaryDirectory() as scratch:
+        binaries = _binaries(layer, platforms, sources, Path(scratch), name)
+        if callable(description):
+            description = description(c_files(sources))
+        fmu = Path(dist) / f"{name}.fmu"
+        fmu.parent.mkdir(parents=True, exist_ok=True)
+        with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
+            archive.writestr("modelDescription.xml", description)
+            for path, archived in binaries:
+                archive.write(path, archived)
+            for path in sorted(sources.rglob("*")):
+                if path.is_file():
+                    archive.write(path, f"sources/{path.relative_to(sources).as_posix()}")
+            for path, resource in tir_resources:
+                archive.write(path, f"resources/{resource}")
+            for archived, text in extra_files:
+                archive.writestr(archived, text)
     return fmu
 
 
@@ -543,32 +555,29 @@ def build(dist, model_identifier, reference_description, tir_resources, platform
     """
     _check_platform()
     _check_interface(model_identifier)
-    with tempfile.TemporaryDirectory() as scratch:
-        sources, library = _stage(Path(scratch), "fmi2", f"{model_identifier}.so")
-        binaries = []
-        for target in platforms:
-            if target.cross:
-                path = Path(scratch) / target.name / f"{model_identifier}{target.suffix}"
-                path.parent.mkdir()
-                compile_library(target, sources, c_files(sources), path)
-                binaries.append((path, f"binaries/{target.name}/{path.name}"))
-        description = interface.model_description(
+
+    def description(source_files):
+        text = interface.model_description(
             model_identifier,
             _generation_tool(platforms),
             needs_execution_tool=False,
-            source_files=c_files(sources),
+            source_files=source_files,
             model_exchange=True,
         )
-        check_description(description, reference_description)
-        return _write_fmu(
-            Path(dist) / f"{model_identifier}.fmu",
-            description,
-            library,
-            PLATFORM,
-            sources,
-            tir_resources,
-            binaries=binaries,
+        check_description(text, reference_description)
+        return text
+
+    with tempfile.TemporaryDirectory() as scratch:
+        sources = Path(scratch) / "sources"
+        _copy_sources(sources, source_files("fmi2"))
+        return package(
+            dist, model_identifier, "fmi2", sources, description, _with_host(platforms), tir_resources
         )
+
+
+def _with_host(platforms):
+    """The host first, then the others of ``platforms``: every FMU carries the host's binary."""
+    return [HOST, *(target for target in platforms if target is not HOST)]
 
 
 def build_description(model_identifier, sources):
@@ -583,7 +592,7 @@ def build_description(model_identifier, sources):
     return interface._pretty(root)
 
 
-def build_fmi3(dist, model_identifier, description, terminals_and_icons, tir_resources):
+def build_fmi3(dist, model_identifier, description, terminals_and_icons, tir_resources, platforms=(HOST,)):
     """dist/<model_identifier>3.fmu, FMI 3.0 Model Exchange and Co-Simulation, from the C sources.
 
     ``model_identifier`` is the FMI 2.0 FMU's, whose variable table the sources
@@ -593,35 +602,41 @@ def build_fmi3(dist, model_identifier, description, terminals_and_icons, tir_res
     _check_interface(model_identifier)
     model_identifier = fmi3_identifier(model_identifier)
     with tempfile.TemporaryDirectory() as scratch:
-        sources, library = _stage(Path(scratch), "fmi3", f"{model_identifier}.so")
-        build = build_description(model_identifier, sources)
-        (sources / "buildDescription.xml").write_text(build, encoding="utf-8")
-        fmu = Path(dist) / f"{model_identifier}.fmu"
+        sources = Path(scratch) / "sources"
+        _copy_sources(sources, source_files("fmi3"))
+        (sources / "buildDescription.xml").write_text(
+            build_description(model_identifier, sources), encoding="utf-8"
+        )
         extra = [("terminalsAndIcons/terminalsAndIcons.xml", terminals_and_icons)]
-        return _write_fmu(fmu, description, library, FMI3_PLATFORM, sources, tir_resources, extra)
+        return package(
+            dist, model_identifier, "fmi3", sources, description, _with_host(platforms), tir_resources, extra
+        )
 
 
-def build_unit(dist, declaration, unit_files):
+def build_unit(dist, declaration, unit_files, platforms=None):
     """dist/<model name>.fmu, FMI 2.0, of another unit on the FMI layer: the layer's files, the unit's
     ``unit_files`` (paths relative to this folder) and a variable table generated from ``declaration``.
+
+    ``platforms`` None: every platform of platforms.py when zig is installed, else the host alone.
     """
     _check_platform()
+    if platforms is None:
+        platforms = list(PLATFORMS.values()) if zig_available() else [HOST]
     model_identifier = declaration.model_name
     with tempfile.TemporaryDirectory() as scratch:
         sources = Path(scratch) / "sources"
-        for path in [*layer_files(), *(Path(name) for name in unit_files)]:
-            (sources / path).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(NATIVE / path, sources / path)
+        _copy_sources(sources, [*layer_files(), *(Path(name) for name in unit_files)])
         header, source = generate_interface(model_identifier, declaration)
         (sources / GENERATED_HEADER).write_text(header, encoding="utf-8")
         (sources / GENERATED_SOURCE).write_text(source, encoding="utf-8")
-        library = Path(scratch) / f"{model_identifier}.so"
-        compile_library(HOST, sources, c_files(sources), library)
-        description = interface.model_description(
-            model_identifier,
-            _generation_tool(),
-            needs_execution_tool=False,
-            source_files=c_files(sources),
-            declaration=declaration,
-        )
-        return _write_fmu(Path(dist) / f"{model_identifier}.fmu", description, library, PLATFORM, sources, [])
+
+        def description(source_files):
+            return interface.model_description(
+                model_identifier,
+                _generation_tool(platforms),
+                needs_execution_tool=False,
+                source_files=source_files,
+                declaration=declaration,
+            )
+
+        return package(dist, model_identifier, "fmi2", sources, description, _with_host(platforms))

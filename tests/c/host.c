@@ -504,7 +504,7 @@ static void set_parameter(const Api *api, fmi2Component c, const char *kind, fmi
     if (strcmp(kind, "real") == 0) {
         const fmi2Real real = strtod(value, NULL);
         expect(api->set_real(c, &vr, 1, &real), fmi2OK, "fmi2SetReal");
-    } else if (strcmp(kind, "integer") == 0) {
+    } else if (strcmp(kind, "integer") == 0 || strcmp(kind, "enumeration") == 0) {
         const fmi2Integer integer = atoi(value);
         expect(api->set_integer(c, &vr, 1, &integer), fmi2OK, "fmi2SetInteger");
     } else if (strcmp(kind, "boolean") == 0) {

@@ -10,12 +10,16 @@
  *   host3 cycles LIBRARY TOKEN RESOURCES COUNT [TIR_FILE]
  *       COUNT Co-Simulation and Model Exchange instance lifetimes through every
  *       allocating path, for valgrind
+ *   host3 vectors LIBRARY TOKEN RESOURCES FILE
+ *       the stored test vectors in Co-Simulation, FILE as host.c's vectors mode
+ *       reads it (an "enumeration" is set with fmi3SetInt64): one line of the
+ *       ten outputs per point
  *
  * Compiled against the FMU's own sources/ (-I): fmi/fmi3_api.h for the types,
- * fmi/variables.h for the value references. Exit status 0 on success. */
+ * fmi/variables.h for the value references. It builds for Windows
+ * (LoadLibrary) as well, to run under wine. Exit status 0 on success. */
 #define _POSIX_C_SOURCE 200809L
 
-#include <dlfcn.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,6 +27,35 @@
 
 #include "fmi/fmi3_api.h"
 #include "fmi/variables.h"
+
+#if defined(_WIN32)
+#include <windows.h>
+
+static void *open_library(const char *path) { return (void *)LoadLibraryA(path); }
+static void close_library(void *library) { FreeLibrary((HMODULE)library); }
+/* GetProcAddress returns a function pointer, which BIND copies into the Api's function pointer. */
+static void *library_symbol(void *library, const char *name)
+{
+    FARPROC address = GetProcAddress((HMODULE)library, name);
+    void *pointer;
+    memcpy(&pointer, &address, sizeof pointer);
+    return pointer;
+}
+static const char *library_error(void)
+{
+    static char text[64];
+    snprintf(text, sizeof text, "Windows error %lu", (unsigned long)GetLastError());
+    return text;
+}
+#else
+#include <dlfcn.h>
+
+static void *open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
+static void close_library(void *library) { dlclose(library); }
+/* dlsym returns an object pointer; POSIX guarantees it converts to a function pointer. */
+static void *library_symbol(void *library, const char *name) { return dlsym(library, name); }
+static const char *library_error(void) { return dlerror(); }
+#endif
 
 typedef struct {
     void *library;
@@ -42,7 +75,9 @@ typedef struct {
     fmi3Status (*reset)(fmi3Instance);
     fmi3Status (*get_float64)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3Float64[], size_t);
     fmi3Status (*set_float64)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Float64[], size_t);
+    fmi3Status (*set_int32)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Int32[], size_t);
     fmi3Status (*set_int64)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Int64[], size_t);
+    fmi3Status (*set_boolean)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Boolean[], size_t);
     fmi3Status (*set_string)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3String[], size_t);
     fmi3Status (*get_string)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3String[], size_t);
     fmi3Status (*get_state)(fmi3Instance, fmi3FMUState *);
@@ -78,12 +113,11 @@ static void fail(const char *what)
     exit(1);
 }
 
-/* dlsym returns an object pointer; POSIX guarantees it converts to a function pointer. */
 static void *symbol(void *library, const char *name)
 {
-    void *address = dlsym(library, name);
+    void *address = library_symbol(library, name);
     if (!address) {
-        fprintf(stderr, "host3: %s is missing: %s\n", name, dlerror());
+        fprintf(stderr, "host3: %s is missing: %s\n", name, library_error());
         exit(1);
     }
     return address;
@@ -93,9 +127,9 @@ static void *symbol(void *library, const char *name)
 
 static void load(Api *api, const char *path)
 {
-    api->library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    api->library = open_library(path);
     if (!api->library) {
-        fprintf(stderr, "host3: cannot load %s: %s\n", path, dlerror());
+        fprintf(stderr, "host3: cannot load %s: %s\n", path, library_error());
         exit(1);
     }
     BIND(api, instantiate_me, "fmi3InstantiateModelExchange");
@@ -110,7 +144,9 @@ static void load(Api *api, const char *path)
     BIND(api, reset, "fmi3Reset");
     BIND(api, get_float64, "fmi3GetFloat64");
     BIND(api, set_float64, "fmi3SetFloat64");
+    BIND(api, set_int32, "fmi3SetInt32");
     BIND(api, set_int64, "fmi3SetInt64");
+    BIND(api, set_boolean, "fmi3SetBoolean");
     BIND(api, set_string, "fmi3SetString");
     BIND(api, get_string, "fmi3GetString");
     BIND(api, get_state, "fmi3GetFMUState");
@@ -348,12 +384,89 @@ static int cycles(const Api *api, const char *token, const char *resources, long
     return 0;
 }
 
+/* ---- vectors: the stored test vectors, one Co-Simulation instance per group ---- */
+
+static void set_parameter(const Api *api, fmi3Instance c, const char *kind, fmi3ValueReference vr,
+                          const char *value)
+{
+    if (strcmp(kind, "real") == 0) {
+        set_real(api, c, vr, strtod(value, NULL));
+    } else if (strcmp(kind, "integer") == 0) {
+        const fmi3Int32 integer = atoi(value);
+        expect(api->set_int32(c, &vr, 1, &integer, 1), fmi3OK, "fmi3SetInt32");
+    } else if (strcmp(kind, "enumeration") == 0) {
+        const fmi3Int64 enumeration = atoi(value);
+        expect(api->set_int64(c, &vr, 1, &enumeration, 1), fmi3OK, "fmi3SetInt64");
+    } else if (strcmp(kind, "boolean") == 0) {
+        const fmi3Boolean boolean = atoi(value) != 0;
+        expect(api->set_boolean(c, &vr, 1, &boolean, 1), fmi3OK, "fmi3SetBoolean");
+    } else if (strcmp(kind, "string") == 0) {
+        expect(api->set_string(c, &vr, 1, &value, 1), fmi3OK, "fmi3SetString");
+    } else {
+        fail("unknown parameter kind in the vector file");
+    }
+}
+
+static void end_group(const Api *api, fmi3Instance c, int points)
+{
+    if (points == 0)
+        expect(api->exit_initialization(c), fmi3OK, "fmi3ExitInitializationMode");
+    expect(api->terminate(c), fmi3OK, "fmi3Terminate");
+    api->free_instance(c);
+}
+
+static int vectors(const Api *api, const char *token, const char *resources, const char *path)
+{
+    char line[4096], kind[16];
+    unsigned reference;
+    double point[4], outputs[10], last;
+    fmi3Boolean event, terminate, early;
+    int points = 0, length, k;
+    fmi3Instance c = NULL;
+    FILE *file = fopen(path, "r");
+    if (!file)
+        fail("cannot open the vector file");
+    while (fgets(line, sizeof line, file)) {
+        line[strcspn(line, "\r\n")] = '\0';
+        if (strncmp(line, "group ", 6) == 0) {
+            if (c)
+                end_group(api, c, points);
+            c = start(api, 0, token, resources, fmi3True);
+            points = 0;
+        } else if (!c) {
+            fail("the vector file must start with a group");
+        } else if (sscanf(line, "point %lf %lf %lf %lf", &point[0], &point[1], &point[2], &point[3]) == 4) {
+            set_inputs(api, c, point[0], point[1], point[2], point[3]);
+            if (points == 0)
+                expect(api->exit_initialization(c), fmi3OK, "fmi3ExitInitializationMode");
+            else
+                expect(api->do_step(c, 0.001 * points, 0.001, fmi3True, &event, &terminate, &early, &last),
+                       fmi3OK, "fmi3DoStep");
+            expect(api->get_float64(c, ALL_OUTPUTS, 10, outputs, 10), fmi3OK, "fmi3GetFloat64");
+            for (k = 0; k < 10; k++)
+                printf(k ? " %.17g" : "%.17g", outputs[k]);
+            putchar('\n');
+            points++;
+        } else if (sscanf(line, "%15s %u%n", kind, &reference, &length) == 2) {
+            const char *value = line + length; /* the rest of the line after one space: "" may be a string */
+            set_parameter(api, c, kind, reference, *value == ' ' ? value + 1 : value);
+        } else {
+            fail("unreadable line in the vector file");
+        }
+    }
+    if (c)
+        end_group(api, c, points);
+    fclose(file);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     Api api;
-    int status;
+    int status = 1;
     if (argc < 5) {
-        fprintf(stderr, "usage: host3 relax|cycles LIBRARY TOKEN RESOURCES [COUNT [TIR_FILE]]\n");
+        fprintf(stderr,
+                "usage: host3 relax|cycles|vectors LIBRARY TOKEN RESOURCES [COUNT [TIR_FILE] | FILE]\n");
         return 2;
     }
     load(&api, argv[2]);
@@ -361,8 +474,10 @@ int main(int argc, char **argv)
         status = relax(&api, argv[3], argv[4]);
     else if (strcmp(argv[1], "cycles") == 0 && argc >= 6)
         status = cycles(&api, argv[3], argv[4], atol(argv[5]), argc >= 7 ? argv[6] : NULL);
+    else if (strcmp(argv[1], "vectors") == 0 && argc >= 6)
+        status = vectors(&api, argv[3], argv[4], argv[5]);
     else
-        fail("unknown mode or missing COUNT");
-    dlclose(api.library);
+        fail("unknown mode or missing COUNT or FILE");
+    close_library(api.library);
     return status;
 }

@@ -64,7 +64,7 @@ static void emit(Callback logger, void *environment, const char *name, Status st
 static const Standard FMI2 = {emit,       {"Real", "Integer", "Boolean", "String", "Enumeration"},
                               FMU_GUID,   "GUID",
                               "FMUstate", "vr",
-                              "value",    "CSTSTATE",
+                              "value",    {'C', 'S', 'T', 'S', 'T', 'A', 'T', 'E'},
                               2,          0,
                               -1,         1};
 
