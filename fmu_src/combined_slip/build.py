@@ -210,7 +210,7 @@ def build_native(dist=DIST, platforms="linux64"):
 
     ``platforms`` is "all" or a comma list of FMI 2.0 platform folders (fmu_src/native/platforms.py).
     """
-    builder = native_builder()
+    builder = native_builder()  # puts platforms.py on the path
     from platforms import select
 
     return builder.build(dist, NATIVE_IDENTIFIER, python_description(), tir_resources(), select(platforms))
@@ -221,9 +221,9 @@ def build_native3(dist=DIST, platforms="linux64"):
     ``platforms`` as build_native (darwin64 gives x86_64-darwin and aarch64-darwin)."""
     description = fmi3_description()
     check_description(description, CHECKED_IN_3)
+    builder = native_builder()  # puts platforms.py on the path
     from platforms import select
 
-    builder = native_builder()
     return builder.build_fmi3(
         dist,
         NATIVE_IDENTIFIER,
