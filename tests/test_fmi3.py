@@ -298,6 +298,7 @@ def test_calls_outside_their_modes_are_errors_with_a_message(unpacked):
         assert me.completedIntegratorStep() == (False, False)
         me.setTime(0.25)
         assert me.getFloat64([VR["time"]]) == [0.25]
+        expect_error(log, me.setFloat64, [VR["time"]], [1.0], text="time is the independent variable")
         me.enterEventMode()
         assert me.updateDiscreteStates() == (False, False, False, False, False, 0.0)
         me.terminate()

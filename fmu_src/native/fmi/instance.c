@@ -423,9 +423,9 @@ static int check_settable(const Instance *instance, unsigned vr)
     const VariableInfo *info;
     char kept[256];
     if (vr >= VARIABLE_COUNT) {
-        instance_log(instance, STATUS_ERROR, "%s: %s is a calculated %s variable and cannot be set",
-                     instance->function, added_name(instance, vr),
-                     is_time(instance, vr) ? "independent" : "local");
+        instance_log(instance, STATUS_ERROR, "%s: %s is %s and cannot be set", instance->function,
+                     added_name(instance, vr),
+                     is_time(instance, vr) ? "the independent variable" : "a calculated local variable");
         return 1;
     }
     info = &VARIABLE_INFO[vr];
