@@ -497,7 +497,9 @@ def fmi2_tire_vectors(request, every_platform, platform, tmp_path):
         done = subprocess.run(arguments, capture_output=True, text=True, timeout=900)
         assert done.returncode == 0, done.stderr[-4000:]
         return done.stdout
-    return run_emulated(request, platform, arguments, {str(host), str(library), str(tmp_path / "vectors.txt")})
+    return run_emulated(
+        request, platform, arguments, {str(host), str(library), str(tmp_path / "vectors.txt")}
+    )
 
 
 @pytest.mark.parametrize("platform", list(EMULATED))
