@@ -4,11 +4,15 @@ A task gets FMUs by their digest, never by path: :class:`FmuPlugin` ships
 the bytes of each FMU once to every worker (also to workers that join
 later) and extracts them there, and :func:`local_extraction` does the same
 in this process for a serial run. Every case then only instantiates the FMU
-from the extracted folder, with the model description read once.
+from the extracted folder, with the model description read once. An SSP
+archive is shipped the same way but kept whole, as one file, since its
+masters open the archive itself.
 
 A kind of simulation is a :class:`Simulation` in :data:`SIMULATIONS`: the
 FMU roles it needs, the case fields it accepts, the scalar results it
-returns, and a function ``run(case, fmu_folders) -> (results, trajectory)``.
+returns, and a function ``run(case, fmu_folders) -> (results, trajectory)``:
+``"quarter_car"`` (the quarter-car loop under fmpy, here) and ``"vehicle"``
+(the vehicle SSP under libcosim, :mod:`~combined_slip.sweep.vehicle_tasks`).
 """
 
 import contextlib
@@ -17,7 +21,7 @@ import hashlib
 import io
 import math
 import tempfile
-from collections.abc import Callable
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +30,8 @@ from distributed import WorkerPlugin
 from ..fmi.fmpy_tire import FmuTire
 from ..vehicle import quarter_car  # the quarter-car master loop
 from .cases import TIRE_PARAMETERS, tire_parameters
+from .simulation import Simulation
+from .vehicle_tasks import VEHICLE_MANOEUVRES
 
 _extracted = {}  # digest -> folder of this process's extraction
 _descriptions = {}  # folder -> its model description, read once
@@ -37,28 +43,43 @@ def fmu_digest(data):
     return hashlib.sha256(data).hexdigest()[:16]
 
 
+def is_ssp(data):
+    """Whether the archive ``data`` is an SSP (it has a SystemStructure.ssd), not an FMU."""
+    with zipfile.ZipFile(io.BytesIO(data)) as archive:
+        return "SystemStructure.ssd" in archive.namelist()
+
+
 def extract_fmu(digest, data, root):
-    """Folder of the FMU ``data`` named ``digest``, extracted under ``root`` unless this process has it."""
+    """Folder of the FMU ``data`` named ``digest``, extracted under ``root`` unless this process has it.
+
+    An SSP is written whole instead, as ``root/digest/system.ssp``, and that file is returned.
+    """
     global _extractions
     from fmpy import extract, read_model_description
 
-    folder = _extracted.get(digest)
-    if folder is not None and folder.is_dir():
-        return folder
+    location = _extracted.get(digest)
+    if location is not None and location.exists():
+        return location
     folder = Path(root) / digest
-    extract(io.BytesIO(data), folder)
-    _extracted[digest] = folder
-    _descriptions[folder] = read_model_description(folder)
+    if is_ssp(data):
+        folder.mkdir(parents=True, exist_ok=True)
+        location = folder / "system.ssp"
+        location.write_bytes(data)
+    else:
+        location = folder
+        extract(io.BytesIO(data), folder)
+        _descriptions[folder] = read_model_description(folder)
+    _extracted[digest] = location
     _extractions += 1
-    return folder
+    return location
 
 
 def extracted_fmu(digest):
-    """Folder of an FMU extracted in this process; RuntimeError if it was never shipped here."""
-    folder = _extracted.get(digest)
-    if folder is None or not folder.is_dir():
+    """Folder of an FMU (file of an SSP) extracted in this process; RuntimeError if it was never shipped."""
+    location = _extracted.get(digest)
+    if location is None or not location.exists():
         raise RuntimeError(f"FMU {digest} was not extracted in this process; register FmuPlugin first")
-    return folder
+    return location
 
 
 def extraction_count():
@@ -100,20 +121,6 @@ def local_extraction(fmus):
             for digest in fmus:
                 _descriptions.pop(_extracted.pop(digest, None), None)
             _extracted.update(shadowed)
-
-
-@dataclasses.dataclass(frozen=True)
-class Simulation:
-    """A kind of FMU simulation that a case can run.
-
-    ``run(case, fmu_folders)`` returns (results, trajectory): a dict of the
-    ``results`` scalars and a dict of equally long 1-d arrays.
-    """
-
-    fmus: tuple
-    fields: frozenset
-    results: tuple
-    run: Callable
 
 
 def point_mass_path(trajectory, mass, slip_angle, step):
@@ -216,7 +223,7 @@ QUARTER_CAR = Simulation(
     run=simulate_quarter_car,
 )
 
-SIMULATIONS = {"quarter_car": QUARTER_CAR}
+SIMULATIONS = {"quarter_car": QUARTER_CAR, "vehicle": VEHICLE_MANOEUVRES}
 
 
 def trajectory_path(folder, case):
