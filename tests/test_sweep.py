@@ -469,3 +469,17 @@ def test_a_task_that_fails_as_a_whole_gives_each_of_its_cases_the_error(monkeypa
     assert [row["case"] for row in rows] == [0, 1, 2, 3, 4]
     assert rows[2]["error"] == rows[3]["error"] == "RuntimeError: worker tcp://10.0.0.7:4000 died"
     assert rows[4]["error"] is None
+
+
+@pytest.mark.parametrize("max_time", [0.3, 0.3005])  # a multiple of the 1 ms step, and one that is not
+def test_a_case_that_reaches_its_time_limit_while_moving_is_not_reported_as_stopped(native_fmu, max_time):
+    moving = {"controller": "slip", "target_slip": 0.18, "initial_speed": 25.0, "max_time": max_time}
+    table = run_cases([moving, {**moving, "max_time": 10.0}], {"tire": native_fmu})
+    assert table["error"].isna().all()
+    cut, full = table.iloc[0], table.iloc[1]
+    # 0.3 s of braking from 25 m/s leaves the car at about 22 m/s: no stop, so no stopping distance or time.
+    assert not cut["stopped"]
+    assert np.isnan(cut["stopping_distance"]) and np.isnan(cut["stopping_time"])
+    assert cut["peak_Fx"] > 1000.0  # it braked
+    assert full["stopped"] and full["stopping_time"] < 10.0
+    assert full["stopping_distance"] > 25.0**2 / (2.0 * 1.5 * 9.81)  # no tire stops it at 1.5 g

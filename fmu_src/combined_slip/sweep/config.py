@@ -28,6 +28,19 @@
     Fz = [2000.0, 4000.0, 6000.0]
     v = [10.0, 20.0]
 
+``kind = "vehicle"`` runs vehicle manoeuvres of the vehicle SSP through
+libcosim instead (:mod:`combined_slip.sweep.vehicle_tasks`)::
+
+    [simulations]
+    kind = "vehicle"
+    fmus = { ssp = "../dist/CombinedSlipVehicle.ssp" }
+
+    [simulations.grid]
+    manoeuvre = ["braking_abs", "turn_braking"]
+    variant = ["default", "region"]
+    rho_x = [1.0, 1.5]
+    "driver.brake_torque_front" = [800.0, 1500.0]   # vehicle and driver parameters: quoted keys
+
 Either section may be left out. Relative paths (``output``, ``fmus``, a
 ``tir_file``) resolve against the folder of the configuration file.
 """

@@ -159,14 +159,19 @@ QUARTER_CAR_RESULTS = (
 
 
 def quarter_car_results(trajectory, car, manoeuvre):
-    """Scalar results of a quarter-car run and its trajectory with the point-mass path added."""
+    """Scalar results of a quarter-car run and its trajectory with the point-mass path added.
+
+    A run that reached ``max_time`` while still moving did not stop: ``stopped``
+    is False and its stopping distance and time are NaN, not those of a stop.
+    """
     mass = car.sprung_mass + car.unsprung_mass
     heading, offset = point_mass_path(trajectory, mass, manoeuvre.slip_angle, manoeuvre.step)
     end_time = float(trajectory.time[-1] + manoeuvre.step)
+    stopped = end_time < manoeuvre.max_time  # the loop ends at max_time only if the speed stayed up
     results = {
-        "stopped": end_time < manoeuvre.max_time,
-        "stopping_distance": trajectory.stopping_distance,
-        "stopping_time": end_time,
+        "stopped": stopped,
+        "stopping_distance": trajectory.stopping_distance if stopped else math.nan,
+        "stopping_time": end_time if stopped else math.nan,
         "peak_Fx": float(np.max(np.abs(trajectory.Fx))),
         "peak_Fy": float(np.max(np.abs(trajectory.Fy))),
         "peak_Mz": float(np.max(np.abs(trajectory.Mz))),
