@@ -40,7 +40,8 @@ def ssp(vehicle_ssp):
 
 
 def test_a_small_grid_gives_one_row_per_case_in_order(ssp):
-    cases = grid({"variant": ["default", "region"], "speed": [15.0, 20.0]}, BRAKING)
+    fixed = {name: value for name, value in BRAKING.items() if name != "speed"}
+    cases = grid({"variant": ["default", "region"], "speed": [15.0, 20.0]}, fixed)
     table = run_cases(cases, ssp, kind="vehicle")
     assert table["case"].tolist() == [0, 1, 2, 3]
     assert table[["variant", "speed"]].to_dict("records") == [
