@@ -2,6 +2,7 @@
 
     python benchmarks/bench_sweep.py [--fmu dist/CombinedSlipTireNative.fmu] [--cases 48] [--tasks 1000]
                                      [--repeat 3]
+    python benchmarks/bench_sweep.py --vehicle [--ssp dist/CombinedSlipVehicle.ssp] [--cases 12]
 
 The cases are quarter-car ABS stops at a 4° slip angle from 25 m/s (about
 2700 steps of 1 ms each) through the native FMU, over ρ and the sliding
@@ -12,6 +13,14 @@ tasks on one worker. Also printed: what setting up the FMU costs a case,
 from the worker's one extraction (and its model description read once)
 against extracting the .fmu for every case. Build the FMU first:
 python build_fmu.py --native
+
+``--vehicle`` measures vehicle cases instead: braking in a turn (6 s of
+1 ms steps) through libcosim over the variant and ρ, serially and on 1 and 2
+workers, and the wall time per simulated second of one case: libcosim's
+stepping as ``run_libcosim`` drives it (its Python loop, recording the
+case's signals), and the whole case as the sweep runs it (the child
+process, loading the archive, the results). Build the SSP first:
+python build_fmu.py && python build_ssp.py
 """
 
 import argparse
@@ -27,6 +36,8 @@ from distributed import Client, LocalCluster, wait
 
 from combined_slip.fmi.fmpy_tire import FmuTire
 from combined_slip.sweep import grid, run_cases
+from combined_slip.sweep.vehicle_tasks import SIGNALS
+from combined_slip.vehicle import masters, system
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -100,15 +111,89 @@ def on_cluster(workers, cases, fmu, tasks, repeat):
     return sweep, batched, trivial / tasks
 
 
+def vehicle_cases(count):
+    """``count`` braking-in-a-turn cases over the variant and ρ (the fastest axis)."""
+    variants = list(system.VARIANTS)
+    rhos = [1.0 + 0.5 * i for i in range(math.ceil(count / len(variants)))]
+    return grid({"variant": variants, "rho_x": rhos}, {"manoeuvre": "turn_braking"})[:count]
+
+
+def vehicle_on_cluster(workers, cases, ssp, repeat):
+    """Seconds for the vehicle cases on ``workers`` workers, each worker's libcosim process started first."""
+    with (
+        LocalCluster(
+            n_workers=workers, threads_per_worker=1, dashboard_address=None, silence_logs=logging.CRITICAL
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        warm = [{**case, "stop_time": 0.01} for case in cases[: 2 * workers]]
+        run_cases(warm, {"ssp": ssp}, kind="vehicle", client=client)
+        elapsed, table = timed(run_cases, cases, {"ssp": ssp}, kind="vehicle", client=client, repeat=repeat)
+    if table["error"].notna().any():
+        raise RuntimeError(f"vehicle cases failed: {table['error'].dropna().tolist()}")
+    return elapsed
+
+
+def vehicle_main(args):
+    """The vehicle benchmark (module docstring)."""
+    ssp = args.ssp
+    cases = vehicle_cases(args.cases)
+    sets, stop_time = system.manoeuvre_sets("turn_braking")
+    stepping = min(
+        masters.run_libcosim(ssp, stop_time, parameter_sets=sets, signals=list(SIGNALS)).wall_time
+        for _ in range(args.repeat)
+    )
+    run_cases(cases[:1], {"ssp": ssp}, kind="vehicle")  # start this process's libcosim process
+    one_case, _ = timed(run_cases, cases[:1], {"ssp": ssp}, kind="vehicle", repeat=args.repeat)
+    serial, table = timed(run_cases, cases, {"ssp": ssp}, kind="vehicle", repeat=args.repeat)
+    if table["error"].notna().any():
+        raise RuntimeError(f"vehicle cases failed: {table['error'].dropna().tolist()}")
+    one = vehicle_on_cluster(1, cases, ssp, args.repeat)
+    two = vehicle_on_cluster(2, cases, ssp, args.repeat)
+
+    print(
+        f"machine: {cpu_model()}, {os.cpu_count()} cores, "
+        f"load average {os.getloadavg()[0]:.1f}; Python {platform.python_version()}"
+    )
+    print(
+        f"{len(cases)} vehicle cases: braking in a turn, "
+        f"{stop_time:g} s of {system.STEP_SIZE * 1e3:g} ms steps"
+    )
+    for name, seconds in (
+        ("libcosim stepping (run_libcosim)", stepping),
+        ("one whole case (sweep)", one_case),
+    ):
+        per_second = seconds / stop_time
+        print(f"{name:34s} {per_second * 1e3:6.1f} ms per simulated second, {1 / per_second:5.1f}x real time")
+    print(f"serial, in this process   {len(cases) / serial:7.2f} cases/s")
+    for workers, elapsed in ((1, one), (2, two)):
+        print(
+            f"LocalCluster, {workers} worker{'s' if workers > 1 else ' '}  "
+            f"{len(cases) / elapsed:7.2f} cases/s"
+        )
+    print(f"2 workers / 1 worker: {one / two:.2f}x")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     parser.add_argument("--fmu", type=Path, default=ROOT / "dist" / "CombinedSlipTireNative.fmu")
-    parser.add_argument("--cases", type=int, default=48)
+    parser.add_argument("--vehicle", action="store_true", help="vehicle cases through libcosim instead")
+    parser.add_argument("--ssp", type=Path, default=ROOT / "dist" / f"{system.SYSTEM_NAME}.ssp")
+    parser.add_argument("--cases", type=int, help="cases of the sweep (default: 48, or 12 with --vehicle)")
     parser.add_argument("--tasks", type=int, default=1000, help="trivial tasks for the overhead per task")
     parser.add_argument("--repeat", type=int, default=3, help="runs of each measurement; the best counts")
     args = parser.parse_args(argv)
+    if args.vehicle:
+        if not args.ssp.is_file():
+            parser.error(
+                f"{args.ssp} not found; build it first with `python build_fmu.py && python build_ssp.py`"
+            )
+        args.cases = args.cases or 12
+        vehicle_main(args)
+        return
+    args.cases = args.cases or 48
     if not args.fmu.is_file():
         parser.error(f"{args.fmu} not found; build it first with `python build_fmu.py --native`")
     cases = benchmark_cases(args.cases)
