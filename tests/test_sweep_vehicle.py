@@ -265,3 +265,24 @@ def test_the_example_config_reads_and_a_small_vehicle_config_runs_from_the_comma
     assert len(table) == 4 and table["error"].isna().all() and table["distance"].nunique() == 4
     assert len(list((tmp_path / "out" / "trajectories").glob("case-*.parquet"))) == 4
     assert "vehicle: 4 cases, 0 failed" in capsys.readouterr().out
+
+
+def test_the_yaw_example_answers_its_question(ssp, tmp_path, monkeypatch, capsys):
+    monkeypatch.syspath_prepend(str(ROOT / "examples"))
+    import sweep_vehicle_yaw
+
+    monkeypatch.setattr(sweep_vehicle_yaw, "RHO", (1.0, 2.0))
+    monkeypatch.setattr(sweep_vehicle_yaw, "BRAKING", {"hard": 2.0})
+    written = sweep_vehicle_yaw.main(["--serial", "--ssp", str(ssp["ssp"]), "--out", str(tmp_path)])
+    assert [path.name for path in written] == ["cases.parquet", "sweep_vehicle_yaw.png"]
+    table = pd.read_parquet(written[0])
+    assert len(table) == 3 * 2 and table["error"].isna().all()
+    assert table["driver.brake_torque_front"].eq(1600.0).all()  # twice the shipped 800 N·m
+    by = table.set_index(["variant", "rho_x"])
+    assert by.loc[("default", 1.0), "yaw_departure"] == 0.0  # the reference itself
+    assert (by.xs(1.0, level="rho_x")["rho_effect"] == 0.0).all()
+    # ρ splits adhesion from sliding friction, which the slip-velocity-invariant sliding of the default
+    # variant follows at every speed; the region-invariant variant moves much less with it.
+    assert by.loc[("default", 2.0), "rho_effect"] > 3.0 * by.loc[("region", 2.0), "rho_effect"] > 0.0
+    top = table.loc[table["yaw_departure"].idxmax()]
+    assert f"with {top['variant']} at rho = {top['rho_x']:g}" in capsys.readouterr().out

@@ -7,7 +7,11 @@ Two kinds of work:
   master loop with the native tire FMU under fmpy, and becomes one row of a
   tidy pandas table with its scalar results, or its error; trajectories go
   to one Parquet file per case. Each FMU is shipped to and extracted on a
-  worker once (:class:`FmuPlugin`), not per case.
+  worker once (:class:`FmuPlugin`), not per case. With ``kind="vehicle"``
+  a case is a manoeuvre of the vehicle SSP (variant, ρ, start speed, tire
+  setup or ``.tir``, any vehicle or driver parameter) run by libcosim in a
+  child process of the worker (:mod:`~combined_slip.sweep.vehicle_tasks`),
+  the archive shipped once per worker in the same way.
 * **Library grids** (:func:`write_grid`): the numpy model over λ × α × Fz × v
   as Dask arrays, one ``map_blocks`` call per block, stored chunk by chunk
   in Zarr, so the grid may be far larger than memory.
