@@ -16,10 +16,12 @@ python build_fmu.py --native
 
 ``--vehicle`` measures vehicle cases instead: braking in a turn (6 s of
 1 ms steps) through libcosim over the variant and ρ, serially and on 1 and 2
-workers, and the wall time per simulated second of one case: libcosim's
-stepping as ``run_libcosim`` drives it (its Python loop, recording the
-case's signals), and the whole case as the sweep runs it (the child
-process, loading the archive, the results). Build the SSP first:
+workers, and the wall and CPU time per simulated second of one case: the
+whole ``run_libcosim`` call (loading the archive, its Python loop of steps
+recording the case's signals), libcosim stepping alone without recording
+(the bound), and one case as the sweep runs it (in its child process). On a
+shared machine the CPU time is the figure that the load does not inflate.
+Build the SSP first:
 python build_fmu.py && python build_ssp.py
 """
 
@@ -134,17 +136,43 @@ def vehicle_on_cluster(workers, cases, ssp, repeat):
     return elapsed
 
 
+def best_run(function, repeat):
+    """(best wall time, best CPU time of this process) of ``repeat`` calls of ``function``."""
+    wall = cpu = math.inf
+    for _ in range(repeat):
+        start_wall, start_cpu = time.perf_counter(), time.process_time()
+        function()
+        wall = min(wall, time.perf_counter() - start_wall)
+        cpu = min(cpu, time.process_time() - start_cpu)
+    return wall, cpu
+
+
+def libcosim_alone(ssp, stop_time):
+    """libcosim's own stepping of the archive's bound run, without recording: the bound on a case's speed."""
+    from libcosimpy.CosimExecution import CosimExecution
+
+    execution = CosimExecution.from_ssp_file(str(ssp), step_size=round(system.STEP_SIZE * 1e9))
+    if not execution.simulate_until(round(stop_time * 1e9)):
+        raise RuntimeError("libcosim failed")
+
+
 def vehicle_main(args):
     """The vehicle benchmark (module docstring)."""
     ssp = args.ssp
     cases = vehicle_cases(args.cases)
     sets, stop_time = system.manoeuvre_sets("turn_braking")
-    stepping = min(
-        masters.run_libcosim(ssp, stop_time, parameter_sets=sets, signals=list(SIGNALS)).wall_time
-        for _ in range(args.repeat)
-    )
+    singles = {
+        "run_libcosim, in this process": best_run(
+            lambda: masters.run_libcosim(ssp, stop_time, parameter_sets=sets, signals=list(SIGNALS)),
+            args.repeat,
+        ),
+        "libcosim alone, no recording": best_run(lambda: libcosim_alone(ssp, stop_time), args.repeat),
+    }
     run_cases(cases[:1], {"ssp": ssp}, kind="vehicle")  # start this process's libcosim process
-    one_case, _ = timed(run_cases, cases[:1], {"ssp": ssp}, kind="vehicle", repeat=args.repeat)
+    singles["one case of the sweep, serial"] = (
+        timed(run_cases, cases[:1], {"ssp": ssp}, kind="vehicle", repeat=args.repeat)[0],
+        math.nan,  # its CPU time is the child process's
+    )
     serial, table = timed(run_cases, cases, {"ssp": ssp}, kind="vehicle", repeat=args.repeat)
     if table["error"].notna().any():
         raise RuntimeError(f"vehicle cases failed: {table['error'].dropna().tolist()}")
@@ -157,14 +185,16 @@ def vehicle_main(args):
     )
     print(
         f"{len(cases)} vehicle cases: braking in a turn, "
-        f"{stop_time:g} s of {system.STEP_SIZE * 1e3:g} ms steps"
+        f"{stop_time:g} s of {system.STEP_SIZE * 1e3:g} ms steps; per simulated second of one case:"
     )
-    for name, seconds in (
-        ("libcosim stepping (run_libcosim)", stepping),
-        ("one whole case (sweep)", one_case),
-    ):
-        per_second = seconds / stop_time
-        print(f"{name:34s} {per_second * 1e3:6.1f} ms per simulated second, {1 / per_second:5.1f}x real time")
+    for name, (wall, cpu) in singles.items():
+        cpu_text = (
+            "" if math.isnan(cpu) else f", CPU {cpu / stop_time * 1e3:6.1f} ms ({stop_time / cpu:5.1f}x)"
+        )
+        print(
+            f"  {name:31s} wall {wall / stop_time * 1e3:6.1f} ms "
+            f"({stop_time / wall:5.1f}x real time){cpu_text}"
+        )
     print(f"serial, in this process   {len(cases) / serial:7.2f} cases/s")
     for workers, elapsed in ((1, one), (2, two)):
         print(
