@@ -16,7 +16,7 @@ import pandas as pd
 from distributed import Client, LocalCluster
 
 from combined_slip.fmi import interface
-from combined_slip.sweep import grid, read_config, read_trajectories, run_cases
+from combined_slip.sweep import fmu_tasks, grid, read_config, read_trajectories, run_cases
 from combined_slip.sweep.__main__ import main as sweep_main
 from combined_slip.sweep.libcosim_process import LibcosimProcess, logged_errors
 from combined_slip.sweep.vehicle_tasks import (
@@ -91,6 +91,12 @@ def test_on_a_cluster_an_aborted_case_costs_no_worker(ssp):
         workers = set(client.scheduler_info()["workers"])
         table = run_cases(cases, ssp, kind="vehicle", client=client)
         assert set(client.scheduler_info()["workers"]) == workers
+        # The archive was shipped to the worker once, and kept whole as one file there.
+        assert client.run(fmu_tasks.extraction_count) == dict.fromkeys(workers, 1)
+        digest = fmu_tasks.fmu_digest(ssp["ssp"].read_bytes())
+        assert client.run(lambda: fmu_tasks.extracted_fmu(digest).name) == dict.fromkeys(
+            workers, "system.ssp"
+        )
     assert "signal SIGABRT" in table["error"].iloc[0] and pd.isna(table["error"].iloc[1])
     serial = run_cases(cases[1:], ssp, kind="vehicle")
     assert table["stopping_distance"].iloc[1] == serial["stopping_distance"].iloc[0]
