@@ -242,12 +242,16 @@ def test_a_child_that_is_killed_between_cases_is_replaced_without_failing_the_ne
     }
     try:
         first = process.run(request, 60.0)
+        first_folder = Path(process._folder)
         process._process.kill()
         process._process.wait()
         second = process.run(request, 60.0)
+        second_folder = Path(process._folder)
     finally:
         process.close()
     assert first[0] == second[0] == "ok" and process.started == 2
+    assert first_folder != second_folder
+    assert not first_folder.exists() and not second_folder.exists()  # each child's files are gone with it
     np.testing.assert_array_equal(first[2]["vehicle.vx"], second[2]["vehicle.vx"])
 
 

@@ -10,7 +10,7 @@ goes to a log file); a child that dies or overruns its case's time limit is
 replaced by a fresh one for the next case, and the case gets the reason as
 its error, with the errors libcosim logged.
 
-    python -m combined_slip.sweep.libcosim_process REQUEST_FD REPLY_FD
+    python -m combined_slip.sweep.libcosim_process REQUEST_FD REPLY_FD FOLDER
 
 is the child's side (:func:`serve`).
 """
@@ -61,17 +61,16 @@ def run_request(request, folder):
     return ("ok", trajectory.time, trajectory.signals, trajectory.wall_time)
 
 
-def serve(requests, replies):
-    """Answer requests until the parent closes its end of the request pipe."""
+def serve(requests, replies, folder):
+    """Answer requests, with the case archives in ``folder``, until the parent closes the request pipe."""
     from ..vehicle import masters  # noqa: F401  (imported before the first case, not during it)
 
-    with tempfile.TemporaryDirectory(prefix="combined-slip-libcosim-") as folder:
-        while True:
-            try:
-                request = requests.recv()
-            except EOFError:
-                return
-            replies.send(run_request(request, folder))
+    while True:
+        try:
+            request = requests.recv()
+        except EOFError:
+            return
+        replies.send(run_request(request, folder))
 
 
 def logged_errors(text, count=3):
@@ -102,6 +101,7 @@ class LibcosimProcess:
         self._lock = threading.Lock()
         self._process = None
         self._log = None
+        self._folder = None
         self.started = 0  # children started so far: 1 unless cases killed their process
 
     def _start(self):
@@ -109,12 +109,16 @@ class LibcosimProcess:
         reply_read, reply_write = os.pipe()
         # Appended to by the child, emptied per case; it lives as long as the child.
         self._log = tempfile.TemporaryFile(mode="a+b")  # noqa: SIM115
+        # The child's folder, and libcosim's temporary files in it, are removed here: a child that
+        # aborts cleans up nothing.
+        self._folder = tempfile.mkdtemp(prefix="combined-slip-libcosim-")
         self._process = subprocess.Popen(
-            [sys.executable, "-m", __name__, str(request_read), str(reply_write)],
+            [sys.executable, "-m", __name__, str(request_read), str(reply_write), self._folder],
             pass_fds=(request_read, reply_write),
             stdin=subprocess.DEVNULL,
             stdout=self._log,
             stderr=subprocess.STDOUT,
+            env=os.environ | {"TMPDIR": self._folder},
         )
         os.close(request_read)
         os.close(reply_write)
@@ -165,6 +169,7 @@ class LibcosimProcess:
             self._process.kill()
             self._process.wait()
         self._log.close()
+        shutil.rmtree(self._folder, ignore_errors=True)
         self._process = None
 
 
@@ -181,4 +186,8 @@ def shared_process():
 
 
 if __name__ == "__main__":
-    serve(Connection(int(sys.argv[1]), writable=False), Connection(int(sys.argv[2]), readable=False))
+    serve(
+        Connection(int(sys.argv[1]), writable=False),
+        Connection(int(sys.argv[2]), readable=False),
+        sys.argv[3],
+    )
