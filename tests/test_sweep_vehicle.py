@@ -21,7 +21,6 @@ from combined_slip.sweep.__main__ import main as sweep_main
 from combined_slip.sweep.libcosim_process import LibcosimProcess, logged_errors
 from combined_slip.sweep.vehicle_tasks import (
     SIGNALS,
-    path_length,
     reference_deviation,
     vehicle_plan,
     vehicle_results,
@@ -177,7 +176,7 @@ def test_the_stopping_distance_is_the_path_length_not_the_distance_from_the_star
     assert results["path_deviation"] < 1e-12 and not results["left_lane"]
     straight = reference_deviation(x, y, {"steer_mode": 0})
     assert straight.max() == pytest.approx(20.0)  # off the start heading by the diameter
-    np.testing.assert_allclose(path_length(np.array([3.0, 3.0]), np.array([4.0, 8.0])), [5.0, 9.0])
+    np.testing.assert_allclose(masters.travelled(np.array([3.0, 3.0]), np.array([4.0, 8.0])), [5.0, 9.0])
 
 
 def test_the_lane_change_reference_is_the_drivers_quintic():

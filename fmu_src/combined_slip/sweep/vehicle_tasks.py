@@ -38,7 +38,7 @@ import numbers
 import numpy as np
 
 from ..fmi import interface
-from ..vehicle import system
+from ..vehicle import masters, system
 from ..vehicle.interfaces import DRIVER
 from ..vehicle.interfaces import VEHICLE as PLANAR_VEHICLE
 from ..vehicle.planar import WHEELS
@@ -194,11 +194,6 @@ def vehicle_plan(case):
     }
 
 
-def path_length(x, y):
-    """Length of the path from the start (the origin) through the points (x, y), at each point, m."""
-    return np.cumsum(np.hypot(np.diff(x, prepend=0.0), np.diff(y, prepend=0.0)))
-
-
 def lane_change_y(driver, x):
     """The lane change's lateral offset at ground x: the driver's quintic from 0 to lane_offset."""
     u = np.clip((x - driver["lane_change_start"]) / driver["lane_change_length"], 0.0, 1.0)
@@ -226,7 +221,7 @@ def vehicle_results(time, signals, driver, stop_speed, lane_margin):
     """The scalar results of a vehicle run (module docstring) and its trajectory table."""
     x, y = signals["vehicle.x"], signals["vehicle.y"]
     speed = np.hypot(signals["vehicle.vx"], signals["vehicle.vy"])
-    length = path_length(x, y)
+    length = masters.travelled(x, y)
     deviation = reference_deviation(x, y, driver)
     below = np.flatnonzero(speed < stop_speed)
     stopped = bool(below.size)

@@ -474,13 +474,16 @@ def compare(first, second, names):
     return {name: float(np.max(np.abs(first[name][:count] - second[name][:count]))) for name in names}
 
 
+def travelled(x, y):
+    """Length of the path from the start (the vehicle starts at the origin) through the points (x, y), at
+    each point, m: the running sum of the distances between the recorded positions."""
+    return np.cumsum(np.hypot(np.diff(x, prepend=0.0), np.diff(y, prepend=0.0)))
+
+
 def path_length(trajectory, until=None):
-    """Length of the path of the centre of gravity from the start (the vehicle starts at the origin) to
-    step ``until`` (the last by default), the sum of the distances between the recorded positions."""
+    """Length of the path of the centre of gravity from the start to step ``until`` (the last by default)."""
     end = len(trajectory.time) if until is None else until + 1
-    x = np.concatenate(([0.0], trajectory["vehicle.x"][:end]))
-    y = np.concatenate(([0.0], trajectory["vehicle.y"][:end]))
-    return float(np.sum(np.hypot(np.diff(x), np.diff(y))))
+    return float(travelled(trajectory["vehicle.x"][:end], trajectory["vehicle.y"][:end])[-1])
 
 
 def stopping_distance(trajectory):
