@@ -89,19 +89,42 @@ static void bound_problem(Problems *problems, const TireValues *values, ValueRef
                 VARIABLE_INFO[vr].requirement);
 }
 
-static void check_enumeration(Problems *problems, const TireValues *values, ValueReference vr)
+/* The rule of an Integer, Enumeration or Boolean variable: one of its items, between its min and max, or
+ * 0 or 1. The one check of every integer value, whichever way it came in: set (checked at initialisation),
+ * restored from a state or deserialised. ``what`` leads the message: "parameter" or "state value". */
+static void integer_rule(Problems *problems, const char *what, const TireValues *values, ValueReference vr)
 {
-    const EnumerationInfo *type = &ENUMERATION_INFO[VARIABLE_INFO[vr].enumeration];
-    char allowed[128] = "";
-    size_t i, length = 0;
-    for (i = 0; i < type->count; i++)
-        if (values->integer[vr] == type->values[i])
-            return;
-    for (i = 0; i < type->count && length < sizeof allowed; i++)
-        length += (size_t)snprintf(allowed + length, sizeof allowed - length, "%s%d", i ? ", " : "",
-                                   type->values[i]);
-    add_problem(problems, "parameter %s = %d must be one of [%s]", VARIABLE_INFO[vr].name,
-                values->integer[vr], allowed);
+    const VariableInfo *info = &VARIABLE_INFO[vr];
+    int value = values->integer[vr];
+    if (info->kind == KIND_ENUMERATION) {
+        const EnumerationInfo *type = &ENUMERATION_INFO[info->enumeration];
+        char allowed[128] = "";
+        size_t i, length = 0;
+        for (i = 0; i < type->count; i++)
+            if (value == type->values[i])
+                return;
+        for (i = 0; i < type->count && length < sizeof allowed; i++)
+            length += (size_t)snprintf(allowed + length, sizeof allowed - length, "%s%d", i ? ", " : "",
+                                       type->values[i]);
+        add_problem(problems, "%s %s = %d must be one of [%s]", what, info->name, value, allowed);
+    } else if (info->kind == KIND_BOOLEAN) {
+        if (value != 0 && value != 1)
+            add_problem(problems, "%s %s = %d must be 0 or 1", what, info->name, value);
+    } else if (info->rule == RULE_BETWEEN && !(value >= info->min && value <= info->max)) {
+        add_problem(problems, "%s %s = %d %s", what, info->name, value, info->requirement);
+    }
+}
+
+/* Every integer value of a state that breaks its rule; 0 if none does. */
+static size_t integer_problems(const TireValues *values, Problems *problems)
+{
+    size_t vr;
+    problems->length = 0;
+    problems->text[0] = '\0';
+    for (vr = 0; vr < VARIABLE_COUNT; vr++)
+        if (VARIABLE_INFO[vr].kind != KIND_REAL && VARIABLE_INFO[vr].kind != KIND_STRING)
+            integer_rule(problems, "state value", values, (ValueReference)vr);
+    return problems->length;
 }
 
 /* parameter_problems: the rule of each parameter that has one, in interface order. 0 if none is broken. */
@@ -113,13 +136,9 @@ static size_t parameter_problems(const TireValues *values, Problems *problems)
     for (i = 0; i < RULED_PARAMETER_COUNT; i++) {
         ValueReference vr = RULED_PARAMETERS[i];
         const VariableInfo *info = &VARIABLE_INFO[vr];
-        if (info->rule == RULE_ONE_OF)
-            check_enumeration(problems, values, vr);
-        else if (info->rule == RULE_BETWEEN) {
-            if (!(values->integer[vr] >= info->min && values->integer[vr] <= info->max))
-                add_problem(problems, "parameter %s = %d %s", info->name, values->integer[vr],
-                            info->requirement);
-        } else if (!within_bound(info->rule, info->bound, values->real[vr]))
+        if (info->kind != KIND_REAL)
+            integer_rule(problems, "parameter", values, vr);
+        else if (!within_bound(info->rule, info->bound, values->real[vr]))
             bound_problem(problems, values, vr);
     }
     if (values->integer[VR_tir_resource] && values->string[VR_tir_file][0] != '\0') {
@@ -647,8 +666,14 @@ UnitStatus tire_derivatives(const Tire *tire, double derivatives[2])
 UnitStatus tire_restore(Tire *tire, const TireValues *values)
 {
     char message[MESSAGE_SIZE];
+    Problems problems;
     TireValues copy;
-    const char *tir_file = tir_name(values);
+    const char *tir_file;
+    if (integer_problems(values, &problems)) { /* tir_resource numbers a table entry */
+        tire_log(tire, UNIT_ERROR, "restoring the FMU state failed: %s", problems.text);
+        return UNIT_ERROR;
+    }
+    tir_file = tir_name(values);
     if (tire_values_copy(&copy, values)) {
         tire_log(tire, UNIT_ERROR, "restoring the FMU state failed: out of memory");
         return UNIT_ERROR;
@@ -744,12 +769,17 @@ void tire_values_serialize(const TireValues *values, unsigned char *bytes)
 
 static int is_flag(int value) { return value == 0 || value == 1; }
 
-/* checked_state: a non-finite real or a lagged slip outside |λ'| <= 1, |α'| <= π/2.
- * 0, or nonzero with the reason in ``message``. */
+/* checked_state: a non-finite real, an integer value outside its rule or a lagged slip outside |λ'| <= 1,
+ * |α'| <= π/2. 0, or nonzero with the reason in ``message``. */
 static int state_problem(const TireValues *values, char *message, size_t size)
 {
     char number[40];
+    Problems problems;
     size_t vr;
+    if (integer_problems(values, &problems)) {
+        snprintf(message, size, "%s", problems.text);
+        return 1;
+    }
     for (vr = 0; vr < VARIABLE_COUNT; vr++) {
         if (VARIABLE_INFO[vr].kind == KIND_REAL && !isfinite(values->real[vr])) {
             format_real(values->real[vr], number, sizeof number);
@@ -802,8 +832,7 @@ static int read_variables(Reader *r, TireValues *values)
                 return 1;
             break;
         default:
-            if (take(r, &values->integer[vr], sizeof(int))
-                || (VARIABLE_INFO[vr].kind == KIND_BOOLEAN && !is_flag(values->integer[vr])))
+            if (take(r, &values->integer[vr], sizeof(int)))
                 return 1;
             break;
         }
