@@ -1,8 +1,9 @@
-"""Seeded fuzzing of the library: finite outputs and adhesion + sliding = total for random valid inputs.
+"""Seeded fuzzing of the library: finite outputs and adhesion + sliding = total for random valid inputs,
+and the compiled backend against numpy at the same inputs, subnormal and tiny slips included.
 
 In CI each variant sees about 1e5 points, spread over random Magic Formula
-coefficient sets (inside their valid ranges) and every shipped .tir file;
-``pytest -m slow`` runs 1e7 points in all.
+coefficient sets (inside their valid ranges) and every shipped .tir file,
+and 5e4 through both backends; ``pytest -m slow`` runs 1e7 and 2e6 points in all.
 """
 
 import itertools
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_native_backend import slip_scaled_tolerance
 
 import combined_slip as cs
 from combined_slip.model.combined import LoadRangeWarning
@@ -27,6 +29,10 @@ VARIANT_IDS = ["-".join(v) for v in VARIANTS]
 SPECIAL_SLIPS = np.array([-1.0, -0.5, -1e-300, 0.0, 5e-324, 1e-300, 1e-9, 0.5, 1.0 - 1e-16, 1.0])
 SPECIAL_ANGLES = np.array(
     [-np.pi / 2, -1.0, -1e-300, 0.0, 5e-324, 2.2250738585072014e-308, 1e-9, 1.0, np.pi / 2]
+)
+# For the backend comparison: subnormals, slips around where a norm's squares underflow, both signs
+TINY_SLIPS = np.array(
+    [-5e-324, 5e-324, -1e-310, 2.2250738585072014e-308, -1e-200, 1e-160, -1e-160, 1e-150, -1.2e-60, 1.2e-60]
 )
 
 
@@ -100,3 +106,60 @@ def test_fuzz(variant):
 @pytest.mark.parametrize("variant", VARIANTS, ids=VARIANT_IDS)
 def test_fuzz_ten_million(variant):
     fuzz(variant, 10_000_000 // len(VARIANTS), seed=11)
+
+
+def random_model(rng, variant):
+    return cs.CombinedSlip(
+        random_magic_formula(rng),
+        *variant,
+        rho_x=rng.uniform(0.2, 4.0),
+        rho_y=rng.uniform(0.2, 4.0),
+        v0=rng.uniform(1.0, 40.0),
+        driving_correction=bool(rng.integers(2)),
+        carcass_compensation=bool(rng.integers(2)),
+    )
+
+
+def compare_backends(model, inputs):
+    """The compiled path (never numpy's fallback) within slip_scaled_tolerance of numpy at every point."""
+    compiled = model._native_model()
+    assert compiled is not None, model
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", LoadRangeWarning)
+        expected = model.evaluate(*inputs)  # the model's backend is numpy
+    actual = compiled.evaluate(*inputs)
+    assert actual is not None, ("the compiled path left the call to numpy", model)
+    names = cs.CombinedSlipResult._fields  # the order of slip_scaled_tolerance's columns
+    expected, actual = (np.column_stack([getattr(r, name) for name in names]) for r in (expected, actual))
+    lam, alpha, _, Fz = inputs
+    bad = np.abs(actual - expected) > slip_scaled_tolerance(expected, lam, alpha, Fz)
+    rows, columns = np.nonzero(bad)
+    assert not bad.any(), [
+        (names[j], [float(x[i]) for x in inputs], float(actual[i, j]), float(expected[i, j]))
+        for i, j in zip(rows[:3], columns[:3], strict=True)
+    ]
+
+
+def backend_fuzz(variant, points, seed):
+    """``points`` inputs through both backends: random Magic Formulas (the block path) and .tir files."""
+    rng = np.random.default_rng([seed, VARIANTS.index(variant)])
+    tires = [cs.TirTire(path, shifts=bool(shifts)) for path in TIR_FILES for shifts in (0, 1)]
+    models = [random_model(rng, variant) for _ in range(4)]
+    models += [cs.CombinedSlip(tire, *variant, rho_x=rng.uniform(0.2, 4.0)) for tire in rng.choice(tires, 2)]
+    for model in models:
+        lam, alpha, v, Fz = random_inputs(rng, points // len(models))
+        for values in (lam, alpha):
+            chosen = rng.random(values.size) < 0.1
+            values[chosen] = rng.choice(TINY_SLIPS, np.count_nonzero(chosen))
+        compare_backends(model, (lam, alpha, v, Fz))
+
+
+@pytest.mark.parametrize("variant", VARIANTS, ids=VARIANT_IDS)
+def test_backends_agree(variant):
+    backend_fuzz(variant, 50_000, seed=12)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("variant", VARIANTS, ids=VARIANT_IDS)
+def test_backends_agree_on_two_million(variant):
+    backend_fuzz(variant, 2_000_000 // len(VARIANTS), seed=13)

@@ -8,7 +8,7 @@ import make_native_vectors as vectors
 import numpy as np
 import pytest
 
-from combined_slip import BrushTire, CombinedSlip, TirTire
+from combined_slip import BrushTire, CombinedSlip, MagicFormula, MagicFormulaTire, TirTire
 from combined_slip.data import tir_path
 from combined_slip.fmi.cosim import build_model
 from combined_slip.model import native
@@ -151,3 +151,222 @@ def test_a_model_that_used_the_library_pickles_and_copies():
     for twin in (pickle.loads(pickle.dumps(model)), copy.deepcopy(model)):
         assert twin.backend == "native"
         assert float(twin.evaluate(0.2, 0.1, 15.0, 3000.0).Fy) == expected
+
+
+# ---- Issue 26 item 4 / issue 28 item 2: every point on its own, wherever it lies ----
+
+BLOCK = 128  # points per block of combined_array.c's Magic Formula path
+# Points the block path cannot take: a norm whose squares underflow (slips below about 1e-150), and
+# wheel lock with a subnormal slip angle; each goes alone through the point model.
+POINT_MODEL_SLIPS = [(1e-160, 1e-160), (1.0, 1e-160), (-1.2e-60, -1e-160), (0.0, 5e-324), (-1e-200, 0.0)]
+
+
+def slip_scaled_tolerance(expected, lam, alpha, Fz):
+    """The vectors' tolerance with its absolute part scaled down with the slip each output grows with.
+
+    Fx vanishes with λ, Fy, Mz and their parts with α, ψ with both; at slips of 1e-160 the outputs are
+    of that size, which an absolute 1e-12·Fz would not check at all. Where the slips are ≥ 1 this is
+    the vectors' tolerance itself.
+    """
+    lam, alpha = np.abs(np.asarray(lam, dtype=float)), np.abs(np.asarray(alpha, dtype=float))
+    slips = {"psi": lam + alpha}
+    scale = np.column_stack(
+        [
+            np.minimum(1.0, slips.get(name, lam if name.startswith("Fx") else alpha))
+            for name in vectors.OUTPUTS
+        ]
+    )
+    points = list(zip(lam, alpha, np.zeros_like(lam), np.asarray(Fz, dtype=float), strict=True))
+    relative = 1e-12 * np.abs(expected)
+    return relative + (vectors.tolerance(expected, points) - relative) * scale
+
+
+def compiled_outputs(model, lam, alpha, v, Fz):
+    """The compiled path's outputs, never numpy's fallback, as a (points, outputs) array."""
+    result = model._native_model().evaluate(lam, alpha, v, Fz)
+    assert result is not None, "the compiled path left the call to numpy"
+    return np.column_stack([np.ravel(getattr(result, name)) for name in vectors.OUTPUTS])
+
+
+def assert_matches_numpy(model, lam, alpha, v, Fz):
+    """Every output at every point of the broadcast inputs within slip_scaled_tolerance of numpy's."""
+    actual = compiled_outputs(model, lam, alpha, v, Fz)
+    numpy_model = copy.copy(model)
+    numpy_model.backend = "numpy"
+    expected_result = numpy_model.evaluate(lam, alpha, v, Fz)
+    expected = np.column_stack([np.ravel(getattr(expected_result, name)) for name in vectors.OUTPUTS])
+    lam, alpha, v, Fz = (np.ravel(x) for x in np.broadcast_arrays(lam, alpha, v, Fz))
+    excess = np.abs(actual - expected) - slip_scaled_tolerance(expected, lam, alpha, Fz)
+    worst = np.unravel_index(np.argmax(excess), excess.shape)
+    assert np.all(excess <= 0.0), (
+        f"{vectors.OUTPUTS[worst[1]]} at point {worst[0]} (lambda, alpha, v, Fz) = "
+        f"{(lam[worst[0]], alpha[worst[0]], v[worst[0]], Fz[worst[0]])}: "
+        f"native {actual[worst]!r}, numpy {expected[worst]!r}"
+    )
+    return actual
+
+
+def ordinary_points(count, seed=0):
+    rng = np.random.default_rng(seed)
+    return (
+        rng.uniform(-1.0, 1.0, count),
+        rng.uniform(-0.5 * np.pi, 0.5 * np.pi, count),
+        rng.uniform(0.0, 40.0, count),
+        rng.uniform(100.0, 9000.0, count),
+    )
+
+
+VARIANT_MODELS = [
+    CombinedSlip(),
+    CombinedSlip(adhesion="region", sliding="region", friction="projection", carcass_compensation=True),
+    CombinedSlip(adhesion="region", sliding="velocity", friction="collinear", driving_correction=False),
+]
+
+
+@pytest.mark.parametrize("model", VARIANT_MODELS, ids=["default", "region-projection", "velocity-collinear"])
+@pytest.mark.parametrize("count", [1, BLOCK - 1, BLOCK, BLOCK + 1, 3 * BLOCK + 17])
+def test_strided_and_broadcast_inputs_over_several_blocks_match_numpy_point_for_point(model, count):
+    model = copy.copy(model)
+    model.backend = "native"
+    lam, alpha, v, Fz = ordinary_points(3 * count)
+    table = np.column_stack([lam, alpha, v, Fz])
+    views = {
+        "steps of 3": tuple(x[::3] for x in (lam, alpha, v, Fz)),
+        "columns of a C array": tuple(table[:count].T),
+        "rows of a Fortran array": tuple(np.asfortranarray(table[:count].T)),
+        "reversed": tuple(x[count - 1 :: -1] if count > 1 else x[:1] for x in (lam, alpha, v, Fz)),
+    }
+    for name, inputs in views.items():
+        assert all(not x.flags.c_contiguous for x in inputs) or count == 1, name
+        strided = assert_matches_numpy(model, *inputs)
+        contiguous = compiled_outputs(model, *(np.ascontiguousarray(x) for x in inputs))
+        assert np.array_equal(strided, contiguous), name  # the same points, the same bits
+    # 0-d broadcasts of v and Fz against arrays of slips, and a 2-d broadcast across blocks
+    assert_matches_numpy(model, lam[:count], alpha[:count], np.float64(20.0), np.array(4000.0))
+    assert_matches_numpy(model, lam[:count, None], alpha[None, :7], 20.0, Fz[:7][::-1])
+
+
+def test_a_point_on_the_point_model_inside_an_array_leaves_every_other_output_numpys():
+    """λ = α = 1e-160 was computed on the vector path of its block: ψ 7.926683e-160 against 7.926678e-160."""
+    model = CombinedSlip(backend="native")
+    lam, alpha, v, Fz = ordinary_points(4 * BLOCK + 9, seed=1)
+    places = [0, BLOCK - 1, BLOCK, 2 * BLOCK + 50, 4 * BLOCK + 8]  # block edges, the middle, the last point
+    for place, (lam_special, alpha_special) in zip(places, POINT_MODEL_SLIPS, strict=True):
+        lam[place], alpha[place] = lam_special, alpha_special
+    inside = assert_matches_numpy(model, lam, alpha, v, Fz)
+    for place in places:
+        alone = compiled_outputs(model, lam[place], alpha[place], v[place], Fz[place])
+        assert np.array_equal(alone[0], inside[place]), place
+    psi = compiled_outputs(model, 1e-160, 1e-160, 20.0, 4000.0)[0, vectors.OUTPUTS.index("psi")]
+    expected = float(CombinedSlip().evaluate(1e-160, 1e-160, 20.0, 4000.0).psi)
+    assert psi == pytest.approx(expected, rel=1e-12)
+
+
+def below(x):
+    return np.nextafter(x, 0.0)
+
+
+@pytest.mark.parametrize(
+    "lam, alpha",
+    [
+        (0.0, 1e-150),  # the slip norm |α| at the lower end of the exact norms, and just below it
+        (0.0, below(1e-150)),
+        (1e-150, 0.0),
+        (below(1e-150), 0.0),
+        (1e-150, 1e-150),
+        (below(1e-150), below(1e-150)),
+        (1.0, 1e-150),  # wheel lock: the deformation-invariant slip's norm is |α|
+        (1.0, below(1e-150)),
+        (-1.0, below(1e-150)),
+    ],
+)
+def test_the_hand_off_to_the_point_model_agrees_with_numpy_on_both_sides(lam, alpha):
+    for model in VARIANT_MODELS:
+        model = copy.copy(model)
+        model.backend = "native"
+        lams, alphas, v, Fz = ordinary_points(2 * BLOCK, seed=2)
+        lams[BLOCK - 3], alphas[BLOCK - 3] = lam, alpha
+        inside = assert_matches_numpy(model, lams, alphas, v, Fz)
+        alone = assert_matches_numpy(model, lam, alpha, v[BLOCK - 3], Fz[BLOCK - 3])
+        assert np.array_equal(alone[0], inside[BLOCK - 3])
+
+
+# α near ±π/2 and λ near ±1, with subnormal and tiny slips of both signs mixed in
+SPECIAL_SLIPS = np.array([-0.9999999999999999, -1.2e-60, -1e-160, -5e-324, 0.0, 1e-310, 1e-160, 1e-9, 1.0])
+SPECIAL_ANGLES = np.array([-1.3997, -1e-160, -2.2250738585072014e-308, 5e-324, 1e-200, 1e-60, 1.5707963])
+
+
+def test_every_point_alone_equals_the_same_point_inside_a_random_array():
+    """At λ = -0.9999999999999999, α = -1.3997 Fy differed by 1.6e-9 relative inside an array only."""
+    rng = np.random.default_rng(3)
+    count = 2 * BLOCK + 45
+    lam, alpha, v, Fz = ordinary_points(count, seed=3)
+    for values, special in ((lam, SPECIAL_SLIPS), (alpha, SPECIAL_ANGLES)):
+        chosen = rng.random(count) < 0.3
+        values[chosen] = rng.choice(special, np.count_nonzero(chosen))
+    for model in VARIANT_MODELS:
+        model = copy.copy(model)
+        model.backend = "native"
+        inside = assert_matches_numpy(model, lam, alpha, v, Fz)
+        order = rng.permutation(count)  # and in another order, split at other block edges
+        shuffled = compiled_outputs(model, lam[order], alpha[order], v[order], Fz[order])
+        assert np.array_equal(shuffled, inside[order])
+        for i in range(count):
+            alone = compiled_outputs(model, lam[i], alpha[i], v[i], Fz[i])
+            assert np.array_equal(alone[0], inside[i]), (i, lam[i], alpha[i])
+
+
+def test_a_curve_read_next_to_its_zero_agrees_with_numpy():
+    """F0x next to a zero of a C > 2 curve carried the vector functions' last-bit errors, 5e-10 relative,
+    into Fy through the collinear sliding direction: 2.8e-9 N at Fz = 2041 N (a fuzz case)."""
+    tire = MagicFormulaTire(
+        x=MagicFormula(B=32.21159271658266, C=2.0408627919177538, D=1.7245892768235833, E=-4.861347418776257),
+        y=MagicFormula(
+            B=12.017390158321422, C=0.9940822420295052, D=1.9670642366438211, E=0.046053479424257304
+        ),
+        z=MagicFormula(
+            B=28.448005488913836, C=1.9798101062254354, D=0.0009952551541640463, E=-5.122328225771231
+        ),
+    )
+    model = CombinedSlip(
+        tire, "region", "velocity", "collinear", rho_x=1.9192174319713053, rho_y=2.0392271646756286,
+        v0=10.42304894740895, driving_correction=True, backend="native",
+    )  # fmt: skip
+    point = (0.6822307512437422, 1.5699687253961239, 2.135957554773106, 2041.012642440955)
+    lam, alpha, v, Fz = ordinary_points(BLOCK + 5, seed=4)
+    lam[7], alpha[7], v[7], Fz[7] = point
+    inside = assert_matches_numpy(model, lam, alpha, v, Fz)
+    assert np.array_equal(assert_matches_numpy(model, *point)[0], inside[7])
+
+
+def test_the_inputs_are_read_in_place_and_the_outputs_not_copied():
+    import tracemalloc
+
+    model = CombinedSlip(backend="native")
+    count = 200_000
+    lam, alpha, _, _ = ordinary_points(2 * count, seed=5)
+    inputs = (lam[::2], alpha[::2], np.float64(20.0), np.full(2 * count, 4000.0)[1::2])  # views, a 0-d value
+    model.evaluate(*(x[:10] if np.ndim(x) else x for x in inputs))  # the library built and loaded
+    tracemalloc.start()
+    try:
+        result = model.evaluate(*inputs)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    outputs = len(result) * count * 8
+    assert peak < outputs + count * 8 // 2, f"{peak} bytes allocated for {outputs} bytes of outputs"
+
+
+def test_without_vector_math_the_same_loops_build_with_scalar_calls(monkeypatch, tmp_path):
+    """The scalar build, for a compiler or C library without libmvec, failed on its own omp pragmas."""
+    monkeypatch.setattr(native, "VECTOR_MATH", ("-lcombined_slip_no_such_library",))
+    monkeypatch.setattr(native, "_library", None)
+    monkeypatch.setattr(native, "_library_problem", None)
+    monkeypatch.setenv("COMBINED_SLIP_CACHE", str(tmp_path))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no "backend='native' is not available"
+        model = CombinedSlip(backend="native")
+        lam, alpha, v, Fz = ordinary_points(BLOCK + 9, seed=6)
+        lam[:5], alpha[:5] = zip(*POINT_MODEL_SLIPS, strict=True)
+        assert_matches_numpy(model, lam, alpha, v, Fz)
+    assert native._library is not None and list(tmp_path.glob("combined_array-*.so"))

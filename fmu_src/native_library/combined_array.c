@@ -14,8 +14,12 @@
  * compiler turns into vector calls (glibc's libmvec, when the library is
  * built with COMBINED_ARRAY_VECTOR_MATH). The formulas are those of
  * combined_slip/model/combined.py in its order of operations, as in
- * fmu_src/native/model/combined.c; the stored vectors pin both. The curves of
- * a .tir file go point by point through combined_slip_evaluate. */
+ * fmu_src/native/model/combined.c; the stored vectors pin both. A curve read
+ * next to a zero is read with the scalar functions, and a point whose norms
+ * the block path cannot take exactly goes alone through
+ * combined_slip_evaluate; which path a point takes, and so its result,
+ * depends on that point only. The curves of a .tir file go point by point
+ * through combined_slip_evaluate. */
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -45,8 +49,11 @@ double sin(double x);
 double tan(double x);
 #endif
 
-#define NEEDS_POINTS (-2) /* a block result: evaluate this block point by point (see exact_norm) */
-#define BLOCK 128         /* points per block of the Magic Formula path */
+#define BLOCK 128 /* points per block of the Magic Formula path */
+/* The largest factor by which a curve may magnify the last-bit errors of the vector functions before it is
+ * read with the scalar ones (channel): vector and scalar functions differ by a few units in the last place,
+ * which a factor of 100 keeps near 1e-13, inside the vectors' 1e-12. */
+#define MAGNIFICATION 100.0
 
 #define INPUTS 4
 #define OUTPUTS 10 /* in the order of CombinedSlipResult */
@@ -132,59 +139,90 @@ static double min_of(double a, double b) { return b < a ? b : a; }
 
 static double max_of(double a, double b) { return b > a ? b : a; }
 
-static void vector_atan(size_t n, const double *restrict x, double *restrict y)
+static void vector_atan(const double *restrict x, double *restrict y)
 {
     size_t i;
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         y[i] = atan(x[i]);
 }
 
-static void vector_sin(size_t n, const double *restrict x, double *restrict y)
+static void vector_sin(const double *restrict x, double *restrict y)
 {
     size_t i;
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         y[i] = sin(x[i]);
 }
 
-static void vector_tan(size_t n, const double *restrict x, double *restrict y)
+static void vector_tan(const double *restrict x, double *restrict y)
 {
     size_t i;
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         y[i] = tan(x[i]);
 }
 
-static void vector_atan2(size_t n, const double *restrict y, const double *restrict x, double *restrict angle)
+static void vector_atan2(const double *restrict y, const double *restrict x, double *restrict angle)
 {
     size_t i;
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         angle[i] = atan2(y[i], x[i]);
 }
 
-/* sign · (D·Fz)·sin(C·arctan(Bx − E(Bx − arctan Bx))), MagicFormula.__call__ with the sign of the curve. */
-static void channel(const MagicFormula *mf, double sign, size_t n, const double *restrict x,
+/* The curve's scalar twin, the point model's: fx0, fy0 or mz0 of a PureSlip, and its data. */
+typedef struct {
+    double (*at)(const void *data, double x, double Fz);
+    const void *data;
+} ScalarCurve;
+
+/* sign · (D·Fz)·sin(C·arctan(Bx − E(Bx − arctan Bx))), MagicFormula.__call__ with the sign of the curve.
+ * Next to a zero of the sine (a curve with C > 2 crossing zero at large slip) the last bits by which the
+ * vector functions may differ from the scalar ones become a large relative error of the force, magnified
+ * by |φ cot φ| ≤ |φ / sin φ|, which the sliding direction passes on to the other force: there the force is
+ * the scalar twin's, as in the point model and numpy. */
+static void channel(const MagicFormula *mf, double sign, ScalarCurve scalar, const double *restrict x,
                     const double *restrict load, double *restrict y)
 {
     double bx[BLOCK], inner[BLOCK], phase[BLOCK];
     size_t i;
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         bx[i] = mf->B * x[i];
-    vector_atan(n, bx, inner);
+    vector_atan(bx, inner);
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         inner[i] = bx[i] - mf->E * (bx[i] - inner[i]);
-    vector_atan(n, inner, phase);
+    vector_atan(inner, phase);
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         phase[i] = mf->C * phase[i];
-    vector_sin(n, phase, inner);
+    vector_sin(phase, inner);
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         y[i] = sign * ((mf->D * load[i]) * inner[i]);
+    for (i = 0; i < BLOCK; i++)
+        if (fabs(phase[i]) > MAGNIFICATION * fabs(inner[i]))
+            y[i] = scalar.at(scalar.data, x[i], load[i]);
+}
+
+static ScalarCurve longitudinal_curve(const ArrayModel *array)
+{
+    ScalarCurve curve = {array->model.pure_slip.fx0, array->model.pure_slip.data};
+    return curve;
+}
+
+static ScalarCurve lateral_curve(const ArrayModel *array)
+{
+    ScalarCurve curve = {array->model.pure_slip.fy0, array->model.pure_slip.data};
+    return curve;
+}
+
+static ScalarCurve aligning_curve(const ArrayModel *array)
+{
+    ScalarCurve curve = {array->model.pure_slip.mz0, array->model.pure_slip.data};
+    return curve;
 }
 
 static double sign_of(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
@@ -203,7 +241,8 @@ static double secant(double force, double slip, double stiffness)
 }
 
 /* Whether √(x² + y²) = ``norm`` is slips.norm: inside [1e-150, 1e150], or both components 0. Elsewhere the
- * squares may have under- or overflowed and slips.norm takes hypot; the block then goes point by point. */
+ * squares may have under- or overflowed and slips.norm takes hypot; that point then goes through the
+ * point model, combined_slip_evaluate, and only that point. */
 static int exact_norm(double norm, double x, double y)
 {
     return ((norm >= 1e-150) & (norm <= 1e150)) | ((x == 0.0) & (y == 0.0));
@@ -238,23 +277,22 @@ typedef struct {
     double alpha0[BLOCK], sin0[BLOCK], cos0[BLOCK], force[BLOCK];
 } BlockLateral;
 
-/* 1 if every norm was exact (exact_norm), else 0. */
-static int block_lateral(const ArrayModel *array, EquivalentSlip variant, size_t n, const BlockKinematics *k,
-                         BlockLateral *out)
+/* Marks in ``pointwise`` the points whose norm is not exact (exact_norm). */
+static void block_lateral(const ArrayModel *array, EquivalentSlip variant, const BlockKinematics *k,
+                          BlockLateral *out, int *restrict pointwise)
 {
     double opposite[BLOCK], adjacent[BLOCK];
     size_t i;
-    int inexact = 0;
     if (variant == SLIP_DEFORMATION || variant == SLIP_REGION) {
         int region = variant == SLIP_REGION;
-#pragma omp simd reduction(| : inexact)
-        for (i = 0; i < n; i++) {
+#pragma omp simd
+        for (i = 0; i < BLOCK; i++) {
             double o = region ? copysign(k->limit_y[i] * k->numerator[i], k->sin_alpha[i]) : k->sin_alpha[i];
             double a = k->denominator[i];
             double norm = sqrt(o * o + a * a);
             double degenerate = norm == 0.0;
             double divisor = norm + degenerate;
-            inexact |= !exact_norm(norm, o, a);
+            pointwise[i] |= !exact_norm(norm, o, a);
             opposite[i] = o;
             adjacent[i] = a;
             out->sin0[i] = o / divisor;
@@ -263,7 +301,7 @@ static int block_lateral(const ArrayModel *array, EquivalentSlip variant, size_t
     } else {
         int velocity = variant == SLIP_VELOCITY;
 #pragma omp simd
-        for (i = 0; i < n; i++) {
+        for (i = 0; i < BLOCK; i++) {
             double s = velocity ? copysign(min_of(k->speed_ratio[i] * k->slip_speed[i], 1.0), k->sin_alpha[i])
                                 : clip_unit(k->speed_ratio[i] * k->sin_alpha[i]);
             double c = sqrt(1.0 - s * s);
@@ -271,24 +309,23 @@ static int block_lateral(const ArrayModel *array, EquivalentSlip variant, size_t
             adjacent[i] = out->cos0[i] = c;
         }
     }
-    vector_atan2(n, opposite, adjacent, out->alpha0);
-    channel(&array->magic_formula.y, -1.0, n, out->alpha0, k->load, out->force);
+    vector_atan2(opposite, adjacent, out->alpha0);
+    channel(&array->magic_formula.y, -1.0, lateral_curve(array), out->alpha0, k->load, out->force);
     out->used = 1;
-    return !inexact;
 }
 
 /* λ0 of an equivalent-slip variant over a block, (150a), (153a), (155a), (158a). */
-static void block_longitudinal(EquivalentSlip variant, size_t n, const BlockKinematics *k, double *lam0)
+static void block_longitudinal(EquivalentSlip variant, const BlockKinematics *k, double *lam0)
 {
     size_t i;
     switch (variant) {
     case SLIP_DEFORMATION:
-        for (i = 0; i < n; i++)
+        for (i = 0; i < BLOCK; i++)
             lam0[i] = k->lam[i];
         break;
     case SLIP_REGION:
 #pragma omp simd
-        for (i = 0; i < n; i++) {
+        for (i = 0; i < BLOCK; i++) {
             double region_slip = k->limit_x[i] * k->numerator[i];
             double braking = region_slip / (k->denominator[i] + region_slip);
             double driving = region_slip / max_of(k->denominator[i] - region_slip, region_slip);
@@ -297,39 +334,39 @@ static void block_longitudinal(EquivalentSlip variant, size_t n, const BlockKine
         break;
     case SLIP_VELOCITY:
 #pragma omp simd
-        for (i = 0; i < n; i++)
+        for (i = 0; i < BLOCK; i++)
             lam0[i] = sign_of(k->lam[i]) * min_of(k->speed_ratio[i] * k->slip_speed[i], 1.0);
         break;
     default:
 #pragma omp simd
-        for (i = 0; i < n; i++)
+        for (i = 0; i < BLOCK; i++)
             lam0[i] = clip_unit(k->speed_ratio[i] * k->slip_x[i]);
     }
 }
 
 /* F0x at the equivalent slips λ0 of a block, with the driving correction (108) or (109) when it applies. */
-static void block_fx0(const ArrayModel *array, int adhesion, size_t n, const double *lam0, const double *load,
+static void block_fx0(const ArrayModel *array, int adhesion, const double *lam0, const double *load,
                       double *force)
 {
     double argument[BLOCK];
     size_t i;
     int corrected = array->model.driving_correction;
     if (!corrected) {
-        channel(&array->magic_formula.x, -1.0, n, lam0, load, force);
+        channel(&array->magic_formula.x, -1.0, longitudinal_curve(array), lam0, load, force);
         return;
     }
     if (adhesion) {
 #pragma omp simd
-        for (i = 0; i < n; i++)
+        for (i = 0; i < BLOCK; i++)
             argument[i] = fabs(lam0[i]) / (1.0 - 2.0 * min_of(lam0[i], 0.0));
     } else {
 #pragma omp simd
-        for (i = 0; i < n; i++)
+        for (i = 0; i < BLOCK; i++)
             argument[i] = fabs(lam0[i]);
     }
-    channel(&array->magic_formula.x, -1.0, n, argument, load, force);
+    channel(&array->magic_formula.x, -1.0, longitudinal_curve(array), argument, load, force);
 #pragma omp simd
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         force[i] = sign_of(lam0[i]) * force[i];
 }
 
@@ -340,9 +377,11 @@ static int usable(double c_lambda, double c_alpha, double limit_x, double limit_
            & (limit_y - limit_y == 0.0) & (limit_y > 0.0);
 }
 
-/* Kinematics of a block: limit slips at each load, (94a) and (105) or (94b), then slips.kinematics. */
-static int block_kinematics(const ArrayModel *array, size_t n, const double *lam, const double *alpha,
-                            const double *v, const double *Fz, BlockKinematics *k)
+/* Kinematics of a block: limit slips at each load, (94a) and (105) or (94b), then slips.kinematics.
+ * -1, or the index of the first point whose stiffness or limit slips the model refuses. Each point
+ * whose norms are not exact (exact_norm) is marked in ``pointwise``. */
+static int block_kinematics(const ArrayModel *array, const double *lam, const double *alpha, const double *v,
+                            const double *Fz, BlockKinematics *k, int *restrict pointwise)
 {
     const CombinedSlip *model = &array->model;
     const MagicFormulaTire *tire = &array->magic_formula;
@@ -357,9 +396,9 @@ static int block_kinematics(const ArrayModel *array, size_t n, const double *lam
     const double low = array->load_low, high = array->load_high;
     double half[BLOCK], t[BLOCK];
     size_t i;
-    int bad = 0, inexact = 0;
+    int bad = 0;
 #pragma omp simd
-    for (i = 0; i < n; i++) {
+    for (i = 0; i < BLOCK; i++) {
         double given = Fz[i] > 0.0 ? Fz[i] : 1.0; /* evaluation_load: MagicFormulaTire has no nominal_load */
         double load = min_of(max_of(given, low), high);
         double c_lambda = slope_x * load, c_alpha = slope_y * load;
@@ -375,15 +414,15 @@ static int block_kinematics(const ArrayModel *array, size_t n, const double *lam
         half[i] = 0.5 * alpha[i];
     }
 #pragma omp simd reduction(| : bad)
-    for (i = 0; i < n; i++)
+    for (i = 0; i < BLOCK; i++)
         bad |= !usable(k->c_lambda[i], k->c_alpha[i], k->limit_x[i], k->limit_y[i]);
     if (bad)
-        for (i = 0; i < n; i++)
+        for (i = 0; i < BLOCK; i++)
             if (!usable(k->c_lambda[i], k->c_alpha[i], k->limit_x[i], k->limit_y[i]))
                 return (int)i;
-    vector_tan(n, half, t);
-#pragma omp simd reduction(| : inexact)
-    for (i = 0; i < n; i++) {
+    vector_tan(half, t);
+#pragma omp simd
+    for (i = 0; i < BLOCK; i++) {
         double t2 = t[i] * t[i];
         double inverse = 1.0 / (1.0 + t2);
         double cos_alpha = (1.0 - t2) * inverse, sin_alpha = 2.0 * t[i] * inverse;
@@ -395,7 +434,7 @@ static int block_kinematics(const ArrayModel *array, size_t n, const double *lam
         double denominator = (1.0 - lam[i]) * cos_alpha;
         double saturating = max_of(numerator, denominator);
         double factor = (numerator < denominator) / saturating;
-        inexact |= !exact_norm(numerator, nx, ny) | !exact_norm(norm, slip_x, sin_alpha);
+        pointwise[i] = !exact_norm(numerator, nx, ny) | !exact_norm(norm, slip_x, sin_alpha);
         k->lam[i] = lam[i];
         k->cos_alpha[i] = cos_alpha;
         k->sin_alpha[i] = sin_alpha;
@@ -410,13 +449,14 @@ static int block_kinematics(const ArrayModel *array, size_t n, const double *lam
         k->slip_speed[i] = norm;
         k->speed_ratio[i] = v[i] / model->v0;
     }
-    return inexact ? NEEDS_POINTS : -1;
+    return -1;
 }
 
-/* CombinedSlip._evaluate_block over one block of Magic Formula points. -1, or the index of a refused point.
- */
+/* CombinedSlip._evaluate_block over one block of Magic Formula points, of which the first ``n`` count.
+ * -1, or the index of the first of them that is refused or has an output that is not finite. The points
+ * marked in ``pointwise`` (an inexact norm) are not checked: their outputs are the point model's. */
 static int block_evaluate(const ArrayModel *array, size_t n, const double *lam, const double *alpha,
-                          const double *v, const double *Fz, double *const *out)
+                          const double *v, const double *Fz, double *const *out, int *restrict pointwise)
 {
     BlockKinematics k;
     BlockLateral lateral[SLIP_VARIANT_COUNT];
@@ -424,7 +464,7 @@ static int block_evaluate(const ArrayModel *array, size_t n, const double *lam, 
     double lam_adhesion[BLOCK], fx_adhesion[BLOCK], lam_sliding[BLOCK], fx_sliding[BLOCK], mz_region[BLOCK];
     const BlockLateral *adhesion, *sliding, *region;
     double probe = 0.0;
-    int refused = block_kinematics(array, n, lam, alpha, v, Fz, &k), exact, inexact = 0;
+    int refused = block_kinematics(array, lam, alpha, v, Fz, &k, pointwise);
     const int projection = model->friction == FRICTION_PROJECTION,
               collinear = model->friction == FRICTION_COLLINEAR;
     size_t i;
@@ -433,24 +473,22 @@ static int block_evaluate(const ArrayModel *array, size_t n, const double *lam, 
         return refused;
     for (variant = 0; variant < SLIP_VARIANT_COUNT; variant++)
         lateral[variant].used = 0;
-    exact = block_lateral(array, model->adhesion, n, &k, &lateral[model->adhesion]);
+    block_lateral(array, model->adhesion, &k, &lateral[model->adhesion], pointwise);
     if (!lateral[model->sliding].used)
-        exact &= block_lateral(array, model->sliding, n, &k, &lateral[model->sliding]);
+        block_lateral(array, model->sliding, &k, &lateral[model->sliding], pointwise);
     if (!lateral[SLIP_REGION].used)
-        exact &= block_lateral(array, SLIP_REGION, n, &k, &lateral[SLIP_REGION]);
-    if (!exact)
-        return NEEDS_POINTS;
+        block_lateral(array, SLIP_REGION, &k, &lateral[SLIP_REGION], pointwise);
     adhesion = &lateral[model->adhesion];
     sliding = &lateral[model->sliding];
     region = &lateral[SLIP_REGION];
-    block_longitudinal(model->adhesion, n, &k, lam_adhesion);
-    block_longitudinal(model->sliding, n, &k, lam_sliding);
-    block_fx0(array, 1, n, lam_adhesion, k.load, fx_adhesion);
-    block_fx0(array, 0, n, lam_sliding, k.load, fx_sliding);
-    channel(&array->magic_formula.z, 1.0, n, region->alpha0, k.load, mz_region);
+    block_longitudinal(model->adhesion, &k, lam_adhesion);
+    block_longitudinal(model->sliding, &k, lam_sliding);
+    block_fx0(array, 1, lam_adhesion, k.load, fx_adhesion);
+    block_fx0(array, 0, lam_sliding, k.load, fx_sliding);
+    channel(&array->magic_formula.z, 1.0, aligning_curve(array), region->alpha0, k.load, mz_region);
 
-#pragma omp simd reduction(+ : probe) reduction(| : inexact)
-    for (i = 0; i < n; i++) {
+#pragma omp simd reduction(+ : probe)
+    for (i = 0; i < BLOCK; i++) {
         double psi = k.psi[i], rho_x = model->rho_x, rho_y = model->rho_y;
         double c_lambda = k.c_lambda[i], c_alpha = k.c_alpha[i];
         double on_ground = Fz[i] > 0.0;
@@ -475,7 +513,7 @@ static int block_evaluate(const ArrayModel *array, size_t n, const double *lam, 
         wy = collinear ? mu_x * k.sin_beta[i] : mu_y * k.sin_beta[i];
         norm = sqrt(wx * wx + wy * wy);
         divisor = norm + (norm == 0.0);
-        inexact |= !projection & !exact_norm(norm, wx, wy);
+        pointwise[i] |= !projection & !exact_norm(norm, wx, wy);
         cos_f = projection ? k.cos_beta[i] : wx / divisor;
         sin_f = projection ? k.sin_beta[i] : wy / divisor;
         sliding_load = psi * psi * (3.0 - 2.0 * psi);
@@ -515,17 +553,17 @@ static int block_evaluate(const ArrayModel *array, size_t n, const double *lam, 
         out[7][i] = Mz_lateral;
         out[8][i] = Mz_deformation;
         out[9][i] = psi * on_ground;
-        /* x − x is 0 for a finite x and NaN otherwise */
-        probe += (Fax - Fax) + (Fsx - Fsx) + (Fay - Fay) + (Fsy - Fsy) + (Mz_lateral - Mz_lateral)
-                 + (Mz_deformation - Mz_deformation) + (out[0][i] - out[0][i]) + (out[1][i] - out[1][i])
-                 + (out[2][i] - out[2][i]) + (out[9][i] - out[9][i]);
+        /* x − x is 0 for a finite x and NaN otherwise; a padding lane is a copy of the first point */
+        probe += pointwise[i]
+                     ? 0.0
+                     : (Fax - Fax) + (Fsx - Fsx) + (Fay - Fay) + (Fsy - Fsy) + (Mz_lateral - Mz_lateral)
+                           + (Mz_deformation - Mz_deformation) + (out[0][i] - out[0][i])
+                           + (out[1][i] - out[1][i]) + (out[2][i] - out[2][i]) + (out[9][i] - out[9][i]);
     }
-    if (inexact)
-        return NEEDS_POINTS;
     if (probe == 0.0)
         return -1;
     for (i = 0; i < n; i++)
-        for (variant = 0; variant < OUTPUTS; variant++)
+        for (variant = 0; variant < OUTPUTS && !pointwise[i]; variant++)
             if (!isfinite(out[variant][i]))
                 return (int)i;
     return -1;
@@ -563,10 +601,15 @@ static long evaluate_points(const ArrayModel *array, size_t start, size_t count,
     return -1;
 }
 
+/* Every block is a whole one: a shorter one is padded with copies of its first point, so that each point
+ * goes through the same vector code wherever it lies in the array (the remainder of a loop over fewer
+ * points would call the scalar functions, whose last bit may differ). A point marked for the point model
+ * goes through it alone; its neighbours keep their block results. */
 static long evaluate_blocks(const ArrayModel *array, size_t count, char *const *data,
                             const ptrdiff_t *strides)
 {
     double inputs[INPUTS][BLOCK], outputs[OUTPUTS][BLOCK];
+    int pointwise[BLOCK];
     const double *in[INPUTS];
     double *out[OUTPUTS];
     size_t start, i;
@@ -575,19 +618,19 @@ static long evaluate_blocks(const ArrayModel *array, size_t count, char *const *
         direct_outputs = direct_outputs && strides[INPUTS + k] == (ptrdiff_t)sizeof(double);
     for (start = 0; start < count; start += BLOCK) {
         size_t n = count - start < BLOCK ? count - start : BLOCK;
-        int refused, outside = 0;
-        /* Contiguous arrays are used in place; strided or broadcast ones go through a block buffer. */
+        int whole = n == BLOCK, refused, outside = 0;
+        /* Whole contiguous blocks are used in place; the others go through a block buffer. */
         for (k = 0; k < INPUTS; k++) {
-            if (strides[k] == (ptrdiff_t)sizeof(double)) {
+            if (whole && strides[k] == (ptrdiff_t)sizeof(double)) {
                 in[k] = (const double *)data[k] + start;
             } else {
-                for (i = 0; i < n; i++)
-                    inputs[k][i] = element(data[k], strides[k], start + i);
+                for (i = 0; i < BLOCK; i++)
+                    inputs[k][i] = element(data[k], strides[k], start + (i < n ? i : 0));
                 in[k] = inputs[k];
             }
         }
         for (k = 0; k < OUTPUTS; k++)
-            out[k] = direct_outputs ? (double *)data[INPUTS + k] + start : outputs[k];
+            out[k] = whole && direct_outputs ? (double *)data[INPUTS + k] + start : outputs[k];
 #pragma omp simd reduction(| : outside)
         for (i = 0; i < n; i++)
             outside |= !in_domain(in[0][i], in[1][i], in[2][i], in[3][i]);
@@ -595,20 +638,19 @@ static long evaluate_blocks(const ArrayModel *array, size_t count, char *const *
             for (i = 0; i < n; i++)
                 if (!in_domain(in[0][i], in[1][i], in[2][i], in[3][i]))
                     return (long)(start + i);
-        refused = block_evaluate(array, n, in[0], in[1], in[2], in[3], out);
-        if (refused == NEEDS_POINTS) {
-            long point = evaluate_points(array, start, n, data, strides);
-            if (point >= 0)
-                return point;
-            continue;
-        }
+        refused = block_evaluate(array, n, in[0], in[1], in[2], in[3], out, pointwise);
         if (refused >= 0)
             return (long)(start + (size_t)refused);
-        if (!direct_outputs)
+        if (out[0] == outputs[0])
             for (k = 0; k < OUTPUTS; k++)
                 for (i = 0; i < n; i++)
                     *(double *)(data[INPUTS + k] + (ptrdiff_t)(start + i) * strides[INPUTS + k]) =
                         outputs[k][i];
+        for (i = 0; i < n; i++) {
+            long point = pointwise[i] ? evaluate_points(array, start + i, 1, data, strides) : -1;
+            if (point >= 0)
+                return point;
+        }
     }
     return -1;
 }

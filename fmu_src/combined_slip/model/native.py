@@ -33,8 +33,18 @@ Magic Formula curves are evaluated a block of points at a time, each
 transcendental function as one loop that the compiler turns into calls of
 glibc's vector math library (libmvec) where the compiler and the C library
 have it; elsewhere the same loops call the scalar functions. libmvec is
-accurate to a few units in the last place, well inside the vectors' 1e-12.
+accurate to a few units in the last place, but a curve read next to one
+of its zeros magnifies that, so there it is read with the scalar
+functions; and a point where a norm of the block path is inexact (slips
+below about 1e-150) goes alone through the FMU's C model. The backend so
+agrees with numpy to the vectors' 1e-12 everywhere, and a point's path
+and result depend on that point only, never on its neighbours or its
+place in the array.
 .tir curves go point by point through the FMU's C model.
+
+The inputs are read in place through their strides (a broadcast value
+has stride 0) and the outputs are written into the arrays returned: no
+input is copied.
 """
 
 import ctypes
@@ -59,8 +69,10 @@ ARRAY_SOURCES = SOURCE_ROOT / "native_library"
 SOURCE_FOLDERS = ("model", "pure_slip")
 CFLAGS = ("-std=c99", "-O2", "-march=native", "-Wall", "-Wextra", "-Werror", "-fPIC", "-fno-math-errno")
 LINK_FLAGS = ("-fvisibility=hidden", "-shared", "-Wl,-z,defs", "-lm")
-# glibc's vector math, where the compiler and the C library have it; else the same code with scalar calls.
+# glibc's vector math, where the compiler and the C library have it; else the same code with scalar calls,
+# its `omp simd` pragmas then unknown to the compiler and ignored.
 VECTOR_MATH = ("-fopenmp-simd", "-mprefer-vector-width=512", "-DCOMBINED_ARRAY_VECTOR_MATH", "-lmvec")
+SCALAR_MATH = ("-Wno-unknown-pragmas",)
 OPERANDS = 4 + len(CombinedSlipResult._fields)
 _EquivalentSlip = {name: index for index, name in enumerate(SLIDING_MODELS)}  # C EquivalentSlip order
 _FRICTION = {name: index for index, name in enumerate(FRICTION_MODELS)}  # C FrictionModel order
@@ -99,7 +111,7 @@ def _library_name(compiler, files):
     """A file name that changes with the sources, the headers, the compiler and the flags."""
     digest = hashlib.sha256()
     version = subprocess.run([compiler, "--version"], capture_output=True, text=True).stdout
-    for part in (compiler, version, *CFLAGS, *LINK_FLAGS, *VECTOR_MATH):
+    for part in (compiler, version, *CFLAGS, *LINK_FLAGS, *VECTOR_MATH, *SCALAR_MATH):
         digest.update(part.encode())
     headers = [path for folder in SOURCE_FOLDERS for path in sorted((MODEL_SOURCES / folder).glob("*.h"))]
     headers += sorted(ARRAY_SOURCES.glob("*.h"))
@@ -126,7 +138,7 @@ def build_library():
         output = Path(scratch) / library.name
         sources = ["-I", str(MODEL_SOURCES), "-o", str(output), *map(str, files)]
         failures = []
-        for extra in (VECTOR_MATH, ()):
+        for extra in (VECTOR_MATH, SCALAR_MATH):
             command = [compiler, *CFLAGS, *sources, *LINK_FLAGS, *extra]
             done = subprocess.run(command, capture_output=True, text=True)
             if done.returncode == 0:
