@@ -370,3 +370,46 @@ def test_without_vector_math_the_same_loops_build_with_scalar_calls(monkeypatch,
         lam[:5], alpha[:5] = zip(*POINT_MODEL_SLIPS, strict=True)
         assert_matches_numpy(model, lam, alpha, v, Fz)
     assert native._library is not None and list(tmp_path.glob("combined_array-*.so"))
+
+
+NEAR_ZERO_MODEL = CombinedSlip(
+    MagicFormulaTire(
+        x=MagicFormula(B=9.398614654127714, C=2.0445909794039294, D=0.6884865429368313, E=-4.45168770226812),
+        y=MagicFormula(
+            B=0.8049347886386493, C=2.0694370111256797, D=0.897257162227979, E=0.45711804950188295
+        ),
+        z=MagicFormula(
+            B=7.514665729029721, C=1.6355987399289715, D=0.03818571385280748, E=-3.412157818744695
+        ),
+    ),
+    "region",
+    "region",
+    "collinear",
+    rho_x=1.8653353658090157,
+    rho_y=2.1940011407930835,
+    v0=18.958382714397175,
+    carcass_compensation=True,
+)
+
+
+@pytest.mark.parametrize(
+    "lam, alpha",
+    [
+        (-0.9999999999999999, -1.3997),
+        (-1.2e-60, -1.2e-60),
+        (-1.2e-60, 0.3),
+        (0.3, -1.2e-60),
+        (0.0014, 1.4767),
+    ],
+)
+def test_the_reported_points_agree_with_numpy_alone_and_inside_arrays(lam, alpha):
+    """Issue 26 item 4: Mz 5.6e-4 relative at -1.2e-60, Fy 1.6e-9 at (-0.9999999999999999, -1.3997)."""
+    for model in [*VARIANT_MODELS, NEAR_ZERO_MODEL]:
+        model = copy.copy(model)
+        model.backend = "native"
+        alone = assert_matches_numpy(model, lam, alpha, 2.0, 2969.0)
+        for place in (0, BLOCK // 2, BLOCK - 1, BLOCK + 3):
+            lams, alphas, v, Fz = ordinary_points(2 * BLOCK, seed=place)
+            lams[place], alphas[place], v[place], Fz[place] = lam, alpha, 2.0, 2969.0
+            inside = assert_matches_numpy(model, lams, alphas, v, Fz)
+            assert np.array_equal(inside[place], alone[0]), (model, place)
