@@ -22,6 +22,7 @@
  * through combined_slip_evaluate. */
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "model/combined.h"
@@ -187,6 +188,7 @@ static void channel(const MagicFormula *mf, double sign, ScalarCurve scalar, con
 {
     double bx[BLOCK], inner[BLOCK], phase[BLOCK];
     size_t i;
+    int near_zero = 0;
 #pragma omp simd
     for (i = 0; i < BLOCK; i++)
         bx[i] = mf->B * x[i];
@@ -199,10 +201,12 @@ static void channel(const MagicFormula *mf, double sign, ScalarCurve scalar, con
     for (i = 0; i < BLOCK; i++)
         phase[i] = mf->C * phase[i];
     vector_sin(phase, inner);
-#pragma omp simd
-    for (i = 0; i < BLOCK; i++)
+#pragma omp simd reduction(| : near_zero)
+    for (i = 0; i < BLOCK; i++) {
         y[i] = sign * ((mf->D * load[i]) * inner[i]);
-    for (i = 0; i < BLOCK; i++)
+        near_zero |= fabs(phase[i]) > MAGNIFICATION * fabs(inner[i]);
+    }
+    for (i = 0; near_zero && i < BLOCK; i++)
         if (fabs(phase[i]) > MAGNIFICATION * fabs(inner[i]))
             y[i] = scalar.at(scalar.data, x[i], load[i]);
 }
@@ -279,7 +283,7 @@ typedef struct {
 
 /* Marks in ``pointwise`` the points whose norm is not exact (exact_norm). */
 static void block_lateral(const ArrayModel *array, EquivalentSlip variant, const BlockKinematics *k,
-                          BlockLateral *out, int *restrict pointwise)
+                          BlockLateral *out, int64_t *restrict pointwise)
 {
     double opposite[BLOCK], adjacent[BLOCK];
     size_t i;
@@ -381,7 +385,7 @@ static int usable(double c_lambda, double c_alpha, double limit_x, double limit_
  * -1, or the index of the first point whose stiffness or limit slips the model refuses. Each point
  * whose norms are not exact (exact_norm) is marked in ``pointwise``. */
 static int block_kinematics(const ArrayModel *array, const double *lam, const double *alpha, const double *v,
-                            const double *Fz, BlockKinematics *k, int *restrict pointwise)
+                            const double *Fz, BlockKinematics *k, int64_t *restrict pointwise)
 {
     const CombinedSlip *model = &array->model;
     const MagicFormulaTire *tire = &array->magic_formula;
@@ -456,7 +460,7 @@ static int block_kinematics(const ArrayModel *array, const double *lam, const do
  * -1, or the index of the first of them that is refused or has an output that is not finite. The points
  * marked in ``pointwise`` (an inexact norm) are not checked: their outputs are the point model's. */
 static int block_evaluate(const ArrayModel *array, size_t n, const double *lam, const double *alpha,
-                          const double *v, const double *Fz, double *const *out, int *restrict pointwise)
+                          const double *v, const double *Fz, double *const *out, int64_t *restrict pointwise)
 {
     BlockKinematics k;
     BlockLateral lateral[SLIP_VARIANT_COUNT];
@@ -609,7 +613,7 @@ static long evaluate_blocks(const ArrayModel *array, size_t count, char *const *
                             const ptrdiff_t *strides)
 {
     double inputs[INPUTS][BLOCK], outputs[OUTPUTS][BLOCK];
-    int pointwise[BLOCK];
+    int64_t pointwise[BLOCK]; /* as wide as a double: the loops that set it stay vector loops */
     const double *in[INPUTS];
     double *out[OUTPUTS];
     size_t start, i;
