@@ -165,8 +165,11 @@ def slip_scaled_tolerance(expected, lam, alpha, Fz):
     """The vectors' tolerance with its absolute part scaled down with the slip each output grows with.
 
     Fx vanishes with λ, Fy, Mz and their parts with α, ψ with both; at slips of 1e-160 the outputs are
-    of that size, which an absolute 1e-12·Fz would not check at all. Where the slips are ≥ 1 this is
-    the vectors' tolerance itself.
+    of that size, which an absolute 1e-12·Fz would not check at all. As the absolute part shrinks the
+    relative part grows from the vectors' 1e-12 to 1e-10, room for last-bit differences the model
+    magnifies, which at unit slips the absolute part takes (the point model itself differs from numpy
+    by 2.6e-11 in Mz_lateral at α = 1e-310); the errors this catches were 1e-7 (ψ at slips of 1e-160)
+    and more. Where the slips are ≥ 1 this is the vectors' tolerance.
     """
     lam, alpha = np.abs(np.asarray(lam, dtype=float)), np.abs(np.asarray(alpha, dtype=float))
     slips = {"psi": lam + alpha}
@@ -177,8 +180,11 @@ def slip_scaled_tolerance(expected, lam, alpha, Fz):
         ]
     )
     points = list(zip(lam, alpha, np.zeros_like(lam), np.asarray(Fz, dtype=float), strict=True))
-    relative = 1e-12 * np.abs(expected)
-    return relative + (vectors.tolerance(expected, points) - relative) * scale
+    vector_relative = 1e-12 * np.abs(expected)
+    absolute = vectors.tolerance(expected, points) - vector_relative
+    relative = np.abs(expected) * (1e-12 * (100.0 - 99.0 * scale))  # in this order: 1e-12·|x| may underflow
+    subnormal_bits = 4 * np.finfo(float).smallest_subnormal  # a subnormal output keeps fewer bits
+    return relative + absolute * scale + subnormal_bits
 
 
 def compiled_outputs(model, lam, alpha, v, Fz):
@@ -413,3 +419,30 @@ def test_the_reported_points_agree_with_numpy_alone_and_inside_arrays(lam, alpha
             lams[place], alphas[place], v[place], Fz[place] = lam, alpha, 2.0, 2969.0
             inside = assert_matches_numpy(model, lams, alphas, v, Fz)
             assert np.array_equal(inside[place], alone[0]), (model, place)
+
+
+def test_slip_angles_at_a_right_angle_agree_with_numpy():
+    """At α = ±π/2 cos α is all in the last bit of tan(α/2): the vector tan's 1 for its 0.9999999999999999
+    gave Fx = 0 against numpy's -4.4e-9 N at Fz = 2212 N (a fuzz case)."""
+    tire = MagicFormulaTire(
+        x=MagicFormula(B=38.99660872402964, C=1.1677744890516322, D=1.7039979735452033, E=-5.681445232736806),
+        y=MagicFormula(
+            B=9.518015936480557, C=2.3694676438453675, D=0.23236645668759154, E=-5.367807998568022
+        ),
+        z=MagicFormula(
+            B=26.544603145331166, C=0.9399399148434242, D=0.040521154315965466, E=-7.406647363496248
+        ),
+    )
+    model = CombinedSlip(
+        tire, "deformation", "velocity", "mdr", rho_x=2.870976857364576, rho_y=0.7491251997146102,
+        v0=12.971330657217852, driving_correction=False, carcass_compensation=True, backend="native",
+    )  # fmt: skip
+    points = [
+        (0.9999999999999999, -0.5 * np.pi, 1.957744779548312, 2212.4049372477875),
+        (-0.9437313758060661, 0.5 * np.pi, 1.954299841431301, 0.0015472841634627864),
+    ]
+    lam, alpha, v, Fz = ordinary_points(BLOCK + 5, seed=7)
+    for place, point in zip((3, BLOCK + 1), points, strict=True):
+        lam[place], alpha[place], v[place], Fz[place] = point
+        assert_matches_numpy(model, *point)
+    assert_matches_numpy(model, lam, alpha, v, Fz)

@@ -14,9 +14,10 @@
  * compiler turns into vector calls (glibc's libmvec, when the library is
  * built with COMBINED_ARRAY_VECTOR_MATH). The formulas are those of
  * combined_slip/model/combined.py in its order of operations, as in
- * fmu_src/native/model/combined.c; the stored vectors pin both. A curve read
- * next to a zero is read with the scalar functions, and a point whose norms
- * the block path cannot take exactly goes alone through
+ * fmu_src/native/model/combined.c; the stored vectors pin both. Where a step
+ * would magnify the vector functions' last-bit errors (a curve read next to
+ * a zero, tan(α/2) near |α| = π/2) it calls the scalar ones, and a point
+ * whose norms the block path cannot take exactly goes alone through
  * combined_slip_evaluate; which path a point takes, and so its result,
  * depends on that point only. The curves of a .tir file go point by point
  * through combined_slip_evaluate. */
@@ -51,9 +52,9 @@ double tan(double x);
 #endif
 
 #define BLOCK 128 /* points per block of the Magic Formula path */
-/* The largest factor by which a curve may magnify the last-bit errors of the vector functions before it is
- * read with the scalar ones (channel): vector and scalar functions differ by a few units in the last place,
- * which a factor of 100 keeps near 1e-13, inside the vectors' 1e-12. */
+/* The largest factor by which a step may magnify the last-bit errors of the vector functions before it
+ * takes the scalar ones (channel, block_kinematics): vector and scalar functions differ by a few units in
+ * the last place, which a factor of 100 keeps near 1e-13, inside the vectors' 1e-12. */
 #define MAGNIFICATION 100.0
 
 #define INPUTS 4
@@ -171,6 +172,9 @@ static void vector_atan2(const double *restrict y, const double *restrict x, dou
     for (i = 0; i < BLOCK; i++)
         angle[i] = atan2(y[i], x[i]);
 }
+
+/* The scalar tan: through a volatile pointer the compiler cannot turn its calls into the vector variant. */
+static double (*volatile scalar_tan)(double) = tan;
 
 /* The curve's scalar twin, the point model's: fx0, fy0 or mz0 of a PureSlip, and its data. */
 typedef struct {
@@ -400,7 +404,7 @@ static int block_kinematics(const ArrayModel *array, const double *lam, const do
     const double low = array->load_low, high = array->load_high;
     double half[BLOCK], t[BLOCK];
     size_t i;
-    int bad = 0;
+    int bad = 0, steep = 0;
 #pragma omp simd
     for (i = 0; i < BLOCK; i++) {
         double given = Fz[i] > 0.0 ? Fz[i] : 1.0; /* evaluation_load: MagicFormulaTire has no nominal_load */
@@ -425,6 +429,14 @@ static int block_kinematics(const ArrayModel *array, const double *lam, const do
             if (!usable(k->c_lambda[i], k->c_alpha[i], k->limit_x[i], k->limit_y[i]))
                 return (int)i;
     vector_tan(half, t);
+    /* Near |α| = π/2, cos α = (1 − t²)/(1 + t²) magnifies the error of t by 4t²/(1 − t⁴): there t is
+     * the scalar tan's, as numpy's (at α = π/2 a last bit of t is all of cos α, and so of Fx). */
+#pragma omp simd reduction(| : steep)
+    for (i = 0; i < BLOCK; i++)
+        steep |= 4.0 * (t[i] * t[i]) > MAGNIFICATION * (1.0 - (t[i] * t[i]) * (t[i] * t[i]));
+    for (i = 0; steep && i < BLOCK; i++)
+        if (4.0 * (t[i] * t[i]) > MAGNIFICATION * (1.0 - (t[i] * t[i]) * (t[i] * t[i])))
+            t[i] = scalar_tan(half[i]);
 #pragma omp simd
     for (i = 0; i < BLOCK; i++) {
         double t2 = t[i] * t[i];

@@ -34,12 +34,12 @@ transcendental function as one loop that the compiler turns into calls of
 glibc's vector math library (libmvec) where the compiler and the C library
 have it; elsewhere the same loops call the scalar functions. libmvec is
 accurate to a few units in the last place, but a curve read next to one
-of its zeros magnifies that, so there it is read with the scalar
-functions; and a point where a norm of the block path is inexact (slips
-below about 1e-150) goes alone through the FMU's C model. The backend so
-agrees with numpy to the vectors' 1e-12 everywhere, and a point's path
-and result depend on that point only, never on its neighbours or its
-place in the array.
+of its zeros, or cos α from tan(α/2) near |α| = π/2, magnifies that, so
+there the scalar functions are called; and a point where a norm of the
+block path is inexact (slips below about 1e-150) goes alone through the
+FMU's C model. The backend so agrees with numpy to the vectors' 1e-12
+everywhere, and a point's path and result depend on that point only,
+never on its neighbours or its place in the array.
 .tir curves go point by point through the FMU's C model.
 
 The inputs are read in place through their strides (a broadcast value
