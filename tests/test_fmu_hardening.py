@@ -14,6 +14,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 
 import combined_slip as cs
+from combined_slip.fmi import interface
 from combined_slip.fmi.fmpy_tire import FmuTire
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -183,6 +184,26 @@ def test_bad_state_is_an_error_and_the_instance_stays_usable(fmu_path, fmu_kind)
             log.clear()
         slave.setFMUstate(slave.deSerializeFMUstate(good))  # still usable: back to the good state
         assert tire.step(0.0, 0.01, 0.2, 0.02, 10.0, 4000.0) == expected
+    finally:
+        tire.close()
+
+
+# The native FMUs' twin of this check is tests/test_fmu_integer_state.py.
+@pytest.mark.parametrize("fmu_kind", ["python"], indirect=True)
+@pytest.mark.parametrize("name, value", [("tir_resource", 99), ("adhesion_code", -1), ("adhesion", 7)])
+def test_a_state_holding_an_integer_outside_its_rule_is_refused_naming_it(fmu_path, fmu_kind, name, value):
+    tire, log = open_tire(fmu_path)
+    try:
+        tire.initialize(0.1, 0.02, 10.0, 4000.0)
+        slave = tire.slave
+        blob = bytes(slave.serializeFMUstate(slave.getFMUstate()))
+        good = f'"{name}": {interface.BY_NAME[name].start}'.encode()
+        assert blob.count(good) == 1
+        with pytest.raises(FMICallException) as failure:
+            slave.setFMUstate(slave.deSerializeFMUstate(blob.replace(good, f'"{name}": {value}'.encode())))
+        assert failure.value.status == FMI_ERROR
+        logged = [text for status, text in log if status == FMI_ERROR]
+        assert any(f"state value {name} = {value}" in text for text in logged), log
     finally:
         tire.close()
 

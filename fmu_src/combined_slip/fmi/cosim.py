@@ -435,8 +435,9 @@ def checked_state(state):
     """(values, lagged, saturated, load_range_warned) of a :meth:`TireCoSimulation.state`, checked in full.
 
     ValueError naming the first problem: a missing or unknown entry, a value of
-    the wrong type, a non-finite real, a lagged slip that is not two finite
-    numbers with |λ'| ≤ 1 and |α'| ≤ π/2.
+    the wrong type, a non-finite real, an Integer or Enumeration outside its
+    rule (``tir_resource = 99``), a lagged slip that is not two finite numbers
+    with |λ'| ≤ 1 and |α'| ≤ π/2.
     """
     if not isinstance(state, dict) or set(state) != {"values", "lagged", "saturated", "load_range_warned"}:
         raise ValueError("the state is not a tire state (wrong entries)")
@@ -453,6 +454,10 @@ def checked_state(state):
             raise ValueError(f"state value {variable.name} = {value!r} is not of type {variable.kind}")
         if variable.kind == "Real" and not math.isfinite(value):
             raise ValueError(f"state value {variable.name} = {value!r} is not finite")
+        if variable.kind in ("Integer", "Enumeration") and variable.rule is not None:
+            problem = variable.rule.problem(variable.name, value)  # as the C unit's restore checks it
+            if problem is not None:
+                raise ValueError(f"state value {problem}")
         checked[variable.name] = value
     lagged = state["lagged"]
     if lagged is not None:
