@@ -22,7 +22,7 @@ from fmpy.fmi1 import FMICallException
 
 from combined_slip.fmi import interface
 from combined_slip.fmi.cosim import build_model
-from combined_slip.model.slips import relaxed_slip
+from combined_slip.model.relaxation import relaxed_slip
 
 TESTS = Path(__file__).resolve().parent
 HOST_SOURCE = TESTS / "c" / "host3.c"

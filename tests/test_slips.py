@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from combined_slip.conventions import from_iso, to_iso
-from combined_slip.model import slips
+from combined_slip.model import relaxation, slips
 
 LIMIT_X, LIMIT_Y = 0.16, 0.17
 
@@ -115,19 +115,21 @@ def test_deformation_invariant_slips():
 
 def test_relaxed_slip_is_the_exact_first_order_lag():
     sigma, v, h = 0.5, 20.0, 0.01
-    assert slips.relaxed_slip(0.0, 0.1, v, h, sigma) == pytest.approx(0.1 * (1 - math.exp(-v * h / sigma)))
-    assert slips.relaxed_slip(0.3, 0.1, 0.0, h, sigma) == 0.3  # standstill holds the lag
-    assert slips.relaxed_slip(0.3, 0.1, v, h, 0.0) == 0.1  # no relaxation length, no lag
-    assert 0.1 <= slips.relaxed_slip(0.3, 0.1, v, 1e6, sigma) < 0.3  # stable for any step
+    assert relaxation.relaxed_slip(0.0, 0.1, v, h, sigma) == pytest.approx(
+        0.1 * (1 - math.exp(-v * h / sigma))
+    )
+    assert relaxation.relaxed_slip(0.3, 0.1, 0.0, h, sigma) == 0.3  # standstill holds the lag
+    assert relaxation.relaxed_slip(0.3, 0.1, v, h, 0.0) == 0.1  # no relaxation length, no lag
+    assert 0.1 <= relaxation.relaxed_slip(0.3, 0.1, v, 1e6, sigma) < 0.3  # stable for any step
 
 
 def test_relaxation_rate_is_the_derivative_of_the_relaxed_slip():
     sigma, v, h = 0.5, 20.0, 1e-7
-    stepped = slips.relaxed_slip(0.02, 0.1, v, h, sigma)
-    assert slips.relaxation_rate(0.02, 0.1, v, sigma) == pytest.approx((stepped - 0.02) / h, rel=1e-5)
-    assert slips.relaxation_rate(0.3, 0.1, 0.0, sigma) == 0.0  # standstill holds the lag
-    assert slips.relaxation_rate(0.3, 0.1, v, 0.0) == 0.0  # no relaxation length, no lag
-    np.testing.assert_allclose(slips.relaxation_rate(np.array([0.0, 0.2]), 0.1, v, sigma), [4.0, -4.0])
+    stepped = relaxation.relaxed_slip(0.02, 0.1, v, h, sigma)
+    assert relaxation.relaxation_rate(0.02, 0.1, v, sigma) == pytest.approx((stepped - 0.02) / h, rel=1e-5)
+    assert relaxation.relaxation_rate(0.3, 0.1, 0.0, sigma) == 0.0  # standstill holds the lag
+    assert relaxation.relaxation_rate(0.3, 0.1, v, 0.0) == 0.0  # no relaxation length, no lag
+    np.testing.assert_allclose(relaxation.relaxation_rate(np.array([0.0, 0.2]), 0.1, v, sigma), [4.0, -4.0])
 
 
 def test_iso_conversion_round_trips_and_flips_lateral_axes():

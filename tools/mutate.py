@@ -34,12 +34,14 @@ FILES = {
     "combined": "fmu_src/combined_slip/model/combined.py",
     "partition": "fmu_src/combined_slip/model/partition.py",
     "slips": "fmu_src/combined_slip/model/slips.py",
+    "relaxation": "fmu_src/combined_slip/model/relaxation.py",
     "baselines": "fmu_src/combined_slip/comparison/baselines.py",
     "tir_tire": "fmu_src/combined_slip/pure_slip/tir_tire.py",
     "table": "fmu_src/combined_slip/pure_slip/table.py",
     "c_combined": "fmu_src/native/model/combined.c",
     "c_partition": "fmu_src/native/model/partition.c",
     "c_slips": "fmu_src/native/model/slips.c",
+    "c_relaxation": "fmu_src/native/model/relaxation.c",
     "c_tir_tire": "fmu_src/native/pure_slip/tir_tire.c",
 }
 
@@ -185,9 +187,9 @@ MUTANTS = [
     ),
     Mutant(
         "slip lag (11) decays with exp(-h/sigma)",
-        "slips",
-        "decay = np.exp(-speed * step / relaxation_length)",
-        "decay = np.exp(-step / relaxation_length)",
+        "relaxation",
+        "decay = math.exp(-speed * step / relaxation_length)",
+        "decay = math.exp(-step / relaxation_length)",
         PYTHON_RELAXATION,
     ),
     Mutant(
@@ -290,7 +292,7 @@ MUTANTS = [
     ),
     Mutant(
         "C: slip lag (11) decays with exp(-h/sigma)",
-        "c_slips",
+        "c_relaxation",
         "decay = exp(-speed * step / relaxation_length);",
         "decay = exp(-step / relaxation_length);",
         NATIVE_RELAXATION,

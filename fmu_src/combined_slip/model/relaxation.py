@@ -1,8 +1,8 @@
-"""The first-order slip lag (11) of a co-simulation step, in plain floats.
+"""The first-order slip lag (11) of the FMUs, in plain floats.
 
-The float twins of :func:`~combined_slip.model.slips.relaxed_slip` and
-:func:`~combined_slip.model.slips.relaxation_rate` (which take arrays), for
-the pythonfmu FMU, which runs without numpy; the stored vectors pin both.
+The co-simulation step's exact discretisation and the Model Exchange rate,
+for the pythonfmu FMU (which runs without numpy) and the C twins in
+``fmu_src/native/model/slips.c``; the stored vectors pin both.
 """
 
 import math

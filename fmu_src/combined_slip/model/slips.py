@@ -212,30 +212,3 @@ def velocity_component_invariant_slip_x(kin, speed_ratio):
 def velocity_component_invariant_slip_y(kin, speed_ratio):
     """α0 with sin α0 = (v/v0) sin α, the lateral slip velocity at v0, (158b)."""
     return _lateral_pure_slip_from_sine(np.clip(speed_ratio * kin.sin_alpha, -1.0, 1.0))
-
-
-def relaxed_slip(previous, target, speed, step, relaxation_length):
-    """First-order slip lag over one step, discretised exactly, after (11).
-
-    Solves (σ/v)·dλ'/dt + λ' = λ with λ and v held over the step:
-    λ'(t + h) = λ + (λ'(t) − λ)·exp(−v·h/σ). Stable for any h and v ≥ 0; at
-    v = 0 the lagged slip holds, and σ = 0 means no lag. The wheel-centre
-    speed v stands in for the circumferential speed vc of (11), which is zero
-    at wheel lock and would freeze the lag there.
-    """
-    if relaxation_length <= 0.0:
-        return target
-    decay = np.exp(-speed * step / relaxation_length)
-    return target + (previous - target) * decay
-
-
-def relaxation_rate(lagged, target, speed, relaxation_length):
-    """Rate of the first-order slip lag (11), dλ'/dt = v·(λ − λ')/σ.
-
-    The continuous-time form of :func:`relaxed_slip`, for Model Exchange,
-    where the integrator owns the lagged slip λ'. σ = 0 means no lag: the
-    rate is 0 and the model sees λ itself.
-    """
-    if relaxation_length <= 0.0:
-        return 0.0 * (target - lagged)
-    return speed * (target - lagged) / relaxation_length

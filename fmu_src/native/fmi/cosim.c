@@ -13,6 +13,7 @@
 #include "conventions.h"
 #include "fmi/file_uri.h"
 #include "fmi/python_repr.h"
+#include "model/relaxation.h"
 #include "pure_slip/tir_tire.h"
 
 #define MESSAGE_SIZE 2048

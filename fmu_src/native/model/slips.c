@@ -148,19 +148,3 @@ LateralPureSlip velocity_component_invariant_slip_y(const Kinematics *kin, doubl
 {
     return lateral_pure_slip_from_sine(clip_unit(speed_ratio * kin->sin_alpha));
 }
-
-double relaxed_slip(double previous, double target, double speed, double step, double relaxation_length)
-{
-    double decay;
-    if (relaxation_length <= 0.0)
-        return target;
-    decay = exp(-speed * step / relaxation_length);
-    return target + (previous - target) * decay;
-}
-
-double relaxation_rate(double lagged, double target, double speed, double relaxation_length)
-{
-    if (relaxation_length <= 0.0)
-        return 0.0 * (target - lagged);
-    return speed * (target - lagged) / relaxation_length;
-}

@@ -47,9 +47,4 @@ LateralPureSlip velocity_component_invariant_slip_y(const Kinematics *kin, doubl
 /* alpha0 of each of the count <= SLIP_ANGLES_AT_ONCE slips. */
 void lateral_slip_angles(int count, LateralPureSlip *const slips[]);
 
-/* The slip lag (11) over one step. */
-double relaxed_slip(double previous, double target, double speed, double step, double relaxation_length);
-/* The rate of the slip lag (11), dlambda'/dt; 0 without a lag (relaxation_length = 0). */
-double relaxation_rate(double lagged, double target, double speed, double relaxation_length);
-
 #endif
