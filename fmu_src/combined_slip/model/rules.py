@@ -1,7 +1,8 @@
 """The rules a parameter value must satisfy, declared once.
 
-A rule is a small object with ``holds(value)`` and ``problem(name, value)``,
-the message of a violation or None. :mod:`combined_slip.fmi.interface` attaches
+A rule is a small object with ``holds(value)``, ``problem(name, value)``
+(the message of a violation or None) and ``require(name, value)`` (that
+message as a ValueError). :mod:`combined_slip.fmi.interface` attaches
 one to each FMU parameter (the FMU checks, in Python and in C, are generated
 from there), and :class:`~combined_slip.pure_slip.MagicFormula` and
 :class:`~combined_slip.model.combined.CombinedSlip` check their arguments with
@@ -26,8 +27,21 @@ import math
 from dataclasses import dataclass
 
 
+class Rule:
+    """What every rule does with its ``holds(value)`` and ``requirement``: the message of a violation."""
+
+    def problem(self, name, value):
+        """``"<name> = <value!r> must be ..."`` if ``value`` breaks the rule, else None."""
+        return None if self.holds(value) else f"{name} = {value!r} {self.requirement}"
+
+    def require(self, name, value):
+        """ValueError ``"<name> must be ..., got <value!r>"`` if ``value`` breaks the rule."""
+        if not self.holds(value):
+            raise ValueError(f"{name} {self.requirement}, got {value!r}")
+
+
 @dataclass(frozen=True)
-class Bound:
+class Bound(Rule):
     """A real value that is finite and on one side of ``bound``.
 
     Parameters
@@ -62,15 +76,6 @@ class Bound:
             return value >= self.bound if self.closed else value > self.bound
         return value <= self.bound if self.closed else value < self.bound
 
-    def problem(self, name, value):
-        """``"<name> = <value!r> must be ..."`` if ``value`` breaks the rule, else None."""
-        return None if self.holds(value) else f"{name} = {value!r} {self.requirement}"
-
-    def require(self, name, value):
-        """ValueError ``"<name> must be ..., got <value!r>"`` if ``value`` breaks the rule."""
-        if not self.holds(value):
-            raise ValueError(f"{name} {self.requirement}, got {value!r}")
-
     @property
     def declared_range(self):
         """The closed ``min``/``max`` of a modelDescription that comes nearest the rule."""
@@ -78,21 +83,21 @@ class Bound:
 
 
 @dataclass(frozen=True)
-class OneOf:
+class OneOf(Rule):
     """A value from a fixed set, such as the items of an enumeration."""
 
     values: tuple
 
+    @property
+    def requirement(self):
+        return f"must be one of {list(self.values)}"
+
     def holds(self, value):
         return value in self.values
 
-    def problem(self, name, value):
-        """``"<name> = <value!r> must be one of [...]"`` if ``value`` is not in the set, else None."""
-        return None if self.holds(value) else f"{name} = {value!r} must be one of {list(self.values)}"
-
 
 @dataclass(frozen=True)
-class Between:
+class Between(Rule):
     """An integer from ``low`` to ``high``, both included, such as a number that chooses among items."""
 
     low: int
@@ -105,10 +110,6 @@ class Between:
     def holds(self, value):
         return self.low <= value <= self.high
 
-    def problem(self, name, value):
-        """``"<name> = <value!r> must be an integer from ..."`` if ``value`` is outside, else None."""
-        return None if self.holds(value) else f"{name} = {value!r} {self.requirement}"
-
     @property
     def declared_range(self):
         """The modelDescription ``min`` and ``max``."""
@@ -116,7 +117,7 @@ class Between:
 
 
 @dataclass(frozen=True)
-class Interval:
+class Interval(Rule):
     """A real value that is finite and from ``low`` to ``high``, both included."""
 
     low: float
@@ -129,15 +130,6 @@ class Interval:
     def holds(self, value):
         """Whether ``value`` lies in the interval; NaN never does."""
         return math.isfinite(value) and self.low <= value <= self.high
-
-    def problem(self, name, value):
-        """``"<name> = <value!r> must be finite and in [...]"`` if ``value`` is outside, else None."""
-        return None if self.holds(value) else f"{name} = {value!r} {self.requirement}"
-
-    def require(self, name, value):
-        """ValueError ``"<name> must be ..., got <value!r>"`` if ``value`` is outside."""
-        if not self.holds(value):
-            raise ValueError(f"{name} {self.requirement}, got {value!r}")
 
     @property
     def declared_range(self):
