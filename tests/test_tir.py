@@ -921,13 +921,13 @@ OVERFLOWING = {
         (0.05, 0.02, 15.0, 3000.0),
     ),
     # Within the coefficient bound: exp(PKX3·dfz) overflows at FZMAX (dfz = 1.5) ...
-    "mf61-PKX3": (MF61, "PKX3", "1000", "-: coefficients too large", "10", (0.1, 0.05, 10.0, 9000.0)),
+    "mf61-PKX3": (MF61, "PKX3", "1000", "coefficients too large", "10", (0.1, 0.05, 10.0, 9000.0)),
     # ... and the residual torque exceeds the curve bound.
     "sedan-QDZ7-bound": (
         SEDAN,
         "QDZ7",
         "1e15",
-        "-: coefficients too large",
+        "coefficients too large",
         "1e9",
         (0.05, 0.02, 15.0, 3000.0),
     ),
@@ -939,8 +939,9 @@ def write_overflowing(directory, name, accepted=False):
     source, key, text, what, accepted_text, _ = OVERFLOWING[name]
     lines = replace_value(source_lines(source), key, accepted_text if accepted else text)
     path = write_lines(Path(directory) / f"{name}.tir", lines)
-    line = line_index(lines, key) + 1 if what.startswith(key) else 0
-    return path, f"{path}: line {line}: {what}"
+    if what.startswith(key):
+        return path, f"{path}: line {line_index(lines, key) + 1}: {what}"
+    return path, f"{path}: {what}"  # the file as a whole: no line, no key
 
 
 @pytest.mark.parametrize("name", sorted(OVERFLOWING))
