@@ -482,7 +482,7 @@ def test_c_host_relaxes_the_slip_in_both_interface_types(host3, unpacked):
         [[float(x) for x in line.split()] for line in done.stdout.splitlines()]
     ).T
     sigma, v = 0.5, 20.0
-    exact = relaxed_slip(0.0, 0.1, v, time, sigma)
+    exact = np.array([relaxed_slip(0.0, 0.1, v, t, sigma) for t in time])  # one step from 0 to each t
     np.testing.assert_allclose(cs_lambda, exact, rtol=1e-12)  # the exact discretisation, step after step
     np.testing.assert_allclose(cs_fx, library_outputs({}, cs_lambda, 0.0, v, 4000.0)["Fx"], rtol=1e-12)
     assert np.max(np.abs(me_lambda - exact)) < 1e-3 * 0.1  # explicit Euler at h = 1e-4 s, tau = 25 ms

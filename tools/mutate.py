@@ -40,7 +40,6 @@ FILES = {
     "table": "fmu_src/combined_slip/pure_slip/table.py",
     "c_combined": "fmu_src/native/model/combined.c",
     "c_partition": "fmu_src/native/model/partition.c",
-    "c_slips": "fmu_src/native/model/slips.c",
     "c_relaxation": "fmu_src/native/model/relaxation.c",
     "c_tir_tire": "fmu_src/native/pure_slip/tir_tire.c",
 }
