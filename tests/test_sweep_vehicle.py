@@ -1,7 +1,11 @@
 """Vehicle manoeuvres as sweep cases: the vehicle SSP through libcosim, one row per case, failures as rows."""
 
 import math
+import os
+import re
 import shutil
+import signal
+import threading
 import zipfile
 from pathlib import Path
 
@@ -58,11 +62,11 @@ def test_a_small_grid_gives_one_row_per_case_in_order(ssp):
     assert (table["path_deviation"] < 1e-6).all() and not table["left_lane"].any()
 
 
-def test_a_case_that_libcosim_aborts_on_is_a_row_with_its_reason_and_the_next_case_runs(ssp):
+def test_a_refused_case_is_a_row_with_its_reason_and_the_next_case_runs(ssp):
     cases = [
         BRAKING,
         {**BRAKING, "rho_x": -1.0},  # refused before it runs
-        {**BRAKING, "vehicle.mass": 0.0},  # within the declared range; the vehicle FMU refuses it in libcosim
+        {**BRAKING, "vehicle.mass": 0.0},  # refused before libcosim, which would abort its process on it
         {**BRAKING, "manoeuvre": "drifting"},
         {**BRAKING, "driver.abs": True},
         {**BRAKING, "timeout": 0.05},
@@ -72,8 +76,7 @@ def test_a_case_that_libcosim_aborts_on_is_a_row_with_its_reason_and_the_next_ca
     errors = table["error"].tolist()
     assert pd.isna(errors[0]) and pd.isna(errors[6])
     assert errors[1] == "ValueError: rho_x = -1.0 must be finite and > 0"
-    assert "libcosim ended its process (signal SIGABRT)" in errors[2]
-    assert "mass = 0 must be > 0" in errors[2]
+    assert errors[2] == "ValueError: vehicle.mass = 0.0 must be finite and > 0"
     assert "manoeuvre = 'drifting' is not one of" in errors[3]
     assert "driver.abs = True must be an integer" in errors[4]
     assert "more than its time limit of 0.05 s" in errors[5]
@@ -81,7 +84,7 @@ def test_a_case_that_libcosim_aborts_on_is_a_row_with_its_reason_and_the_next_ca
     assert table.loc[1:5, "stopping_distance"].isna().all()
 
 
-def test_on_a_cluster_an_aborted_case_costs_no_worker(ssp):
+def test_on_a_cluster_a_refused_case_costs_no_worker(ssp):
     cases = [{**BRAKING, "vehicle.mass": 0.0}, BRAKING]
     with (
         LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster,
@@ -96,7 +99,7 @@ def test_on_a_cluster_an_aborted_case_costs_no_worker(ssp):
         assert client.run(lambda: fmu_tasks.extracted_fmu(digest).name) == dict.fromkeys(
             workers, "system.ssp"
         )
-    assert "signal SIGABRT" in table["error"].iloc[0] and pd.isna(table["error"].iloc[1])
+    assert "vehicle.mass = 0.0" in table["error"].iloc[0] and pd.isna(table["error"].iloc[1])
     serial = run_cases(cases[1:], ssp, kind="vehicle")
     assert table["stopping_distance"].iloc[1] == serial["stopping_distance"].iloc[0]
 
@@ -207,7 +210,10 @@ def test_a_plan_sets_the_speed_held_and_puts_every_change_in_an_added_parameter_
         ({"stop_time": 1e5, "step_size": 1e-3}, "steps is more than"),
         ({"tire": "slick"}, "tire = 'slick' is not one of"),
         ({"tir_resource": 9}, "tir_resource = 9 must be an integer from"),
-        ({"driver.abs_target_slip": 1.5}, "driver.abs_target_slip = 1.5 must be <= 1"),
+        (
+            {"driver.abs_target_slip": 1.5},
+            re.escape("driver.abs_target_slip = 1.5 must be finite and in [0, 1]"),
+        ),
         ({"Bx": math.nan}, "Bx = nan must be a finite number"),
     ):
         with pytest.raises(ValueError, match=message):
@@ -226,6 +232,32 @@ def test_the_errors_of_a_libcosim_log_are_its_error_lines_and_the_reason_of_an_a
         == "[FMI status=error] mass = 0 must be > 0; what():  Model error: mass = 0 must be > 0"
     )
     assert logged_errors("[2026-01-01] [0x7f] [info]    fine\n") == ""
+
+
+def test_a_child_that_aborts_during_a_case_fails_that_case_only(ssp):
+    """libcosim aborts its process on a cosim::error (an FMU refusing to initialise): the case's row gets
+    the signal, and the next case runs in a new child."""
+    process = LibcosimProcess()
+    plan = vehicle_plan({**BRAKING, "stop_time": 0.2})
+    request = {
+        "ssp": str(ssp["ssp"]),
+        "resources": plan["resources"],
+        "stop_time": 30.0,  # long enough to be aborted while it runs
+        "step_size": plan["step_size"],
+        "parameter_sets": plan["parameter_sets"],
+        "signals": ["vehicle.vx"],
+    }
+    try:
+        process.run({**request, "stop_time": 0.2}, 60.0)  # the child is up
+        abort = threading.Timer(1.0, os.kill, (process._process.pid, signal.SIGABRT))
+        abort.start()
+        aborted = process.run(request, 60.0)
+        abort.join()
+        after = process.run({**request, "stop_time": 0.2}, 60.0)
+    finally:
+        process.close()
+    assert aborted[0] == "error" and "libcosim ended its process (signal SIGABRT)" in aborted[1]
+    assert after[0] == "ok" and process.started == 2
 
 
 def test_a_child_that_is_killed_between_cases_is_replaced_without_failing_the_next(ssp):
@@ -257,7 +289,13 @@ def test_a_child_that_is_killed_between_cases_is_replaced_without_failing_the_ne
 def test_the_example_config_reads_and_a_small_vehicle_config_runs_from_the_command_line(
     ssp, tmp_path, capsys
 ):
-    example = read_config(ROOT / "examples" / "sweep_vehicle.toml")
+    # The example names the SSP that build_ssp.py writes into dist/; the test's own build stands in for it.
+    text = (ROOT / "examples" / "sweep_vehicle.toml").read_text(encoding="utf-8")
+    assert '"../dist/CombinedSlipVehicle.ssp"' in text
+    (tmp_path / "example.toml").write_text(
+        text.replace('"../dist/CombinedSlipVehicle.ssp"', repr(str(ssp["ssp"]))), encoding="utf-8"
+    )
+    example = read_config(tmp_path / "example.toml")
     assert example.simulations.kind == "vehicle" and len(example.simulations.cases) == 2 * 2 * 3 * 2 + 1
     assert example.simulations.cases[-1] == {"manoeuvre": "braking_abs", "vehicle.mass": 0.0}
     config = tmp_path / "vehicle.toml"
