@@ -348,3 +348,61 @@ def test_the_tire_descriptions_declare_their_dependencies():
     expected = " ".join(str(interface.FMI3_VALUE_REFERENCE[name]) for name in inputs + states)
     outputs = fmi3.findall("ModelStructure/Output")
     assert len(outputs) == 10 and all(o.get("dependencies") == expected for o in outputs)
+
+
+# ---- libcosim records the signals itself (issue 25, item 4) ----
+
+
+def _read_step_by_step(ssp, stop_time, parameter_sets, names):
+    """The signals as libcosim gives them when stepped one step at a time from Python and read through a
+    last-value observer after each step."""
+    from libcosimpy.CosimObserver import CosimObserver
+
+    execution, variables = masters._libcosim_case(ssp, system.STEP_SIZE, parameter_sets)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    steps = round(stop_time / system.STEP_SIZE)
+    recorded = {name: np.empty(steps) for name in names}
+    by_slave = {}
+    for name in names:
+        index, variable = variables[name]
+        by_slave.setdefault(index, []).append((name, variable.reference))
+    for k in range(steps):
+        assert execution.step(), k
+        for index, entries in by_slave.items():
+            values = observer.last_real_values(index, [reference for _, reference in entries])
+            for (name, _), value in zip(entries, values, strict=True):
+                recorded[name][k] = value
+    return recorded, variables
+
+
+def _same_bits(first, second):
+    return first.dtype == second.dtype and first.shape == second.shape and first.tobytes() == second.tobytes()
+
+
+@pytest.mark.parametrize("manoeuvre", list(system.MANOEUVRES))
+def test_libcosim_records_what_a_step_by_step_last_value_reading_reads(ssp, manoeuvre):
+    """run_libcosim's time series of every Real output, bit for bit, at the same steps and times."""
+    sets, _ = system.manoeuvre_sets(manoeuvre)
+    stop_time = 0.5
+    from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
+
+    run = masters.run_libcosim(ssp, stop_time, parameter_sets=sets)
+    names = list(run.signals)
+    reference, variables = _read_step_by_step(ssp, stop_time, sets, names)
+    real_output = (CosimVariableType.REAL.value, CosimVariableCausality.OUTPUT.value)
+    assert names == [name for name, (_, v) in variables.items() if (v.type, v.causality) == real_output]
+    assert _same_bits(run.time, np.arange(1, 501) * system.STEP_SIZE)
+    for name in names:
+        assert _same_bits(run[name], reference[name]), name
+
+
+def test_libcosim_records_a_signal_named_twice_and_a_short_run(ssp):
+    sets, _ = system.manoeuvre_sets("lane_change")
+    names = ["vehicle.vx", "tire_fl.Fx", "driver.steer", "vehicle.vx"]
+    for stop_time in (0.02, 0.0):
+        run = masters.run_libcosim(ssp, stop_time, parameter_sets=sets, signals=names)
+        reference, _ = _read_step_by_step(ssp, stop_time, sets, names)
+        assert list(run.signals) == names[:3] and len(run.time) == round(stop_time / system.STEP_SIZE)
+        for name in names:
+            assert _same_bits(run[name], reference[name]), name

@@ -42,6 +42,7 @@ sets, which it would otherwise ignore), libcosim as initial values.
 
 import contextlib
 import ctypes
+import functools
 import math
 import os
 import sys
@@ -277,17 +278,11 @@ def _libcosim_execution(ssp, step_size):
         raise RuntimeError(f"libcosim could not load {ssp}: {get_last_error_message()}") from None
 
 
-def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None, log_level="warning"):
-    """Simulate with libcosim's fixed-step algorithm; ``signals`` ("component.variable") to record.
+def _libcosim_case(ssp, step_size, parameter_sets):
+    """(libcosim's execution of the archive with ``parameter_sets`` as initial values, its variables as
+    {"component.variable": (slave index, variable)})."""
+    from libcosimpy.CosimEnums import CosimVariableType
 
-    ``log_level`` is the least severe of libcosim's messages printed (:data:`LOG_LEVELS`).
-    """
-    require("run_libcosim", "libcosimpy", "fmpy")
-    from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
-    from libcosimpy.CosimObserver import CosimObserver
-
-    set_libcosim_log_level(log_level)
-    check_parameter_sets(ssp, parameter_sets)
     execution = _libcosim_execution(ssp, step_size)
     variables = {}
     for info in execution.slave_infos():
@@ -305,6 +300,22 @@ def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=No
                 setter, convert = setters[variable.type]
                 if not setter(index, variable.reference, convert(value)):
                     raise RuntimeError(f"libcosim refused {component}.{parameter} = {value}")
+    return execution, variables
+
+
+def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=None, log_level="warning"):
+    """Simulate with libcosim's fixed-step algorithm; ``signals`` ("component.variable") to record.
+
+    ``log_level`` is the least severe of libcosim's messages printed (:data:`LOG_LEVELS`).
+    """
+    require("run_libcosim", "libcosimpy", "fmpy")
+    from libcosimpy._internal import get_last_error_message
+    from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
+    from libcosimpy.CosimObserver import CosimObserver
+
+    set_libcosim_log_level(log_level)
+    check_parameter_sets(ssp, parameter_sets)
+    execution, variables = _libcosim_case(ssp, step_size, parameter_sets)
 
     output = CosimVariableCausality.OUTPUT.value
     names = signals or [
@@ -312,25 +323,68 @@ def run_libcosim(ssp, stop_time, step_size=1e-3, parameter_sets=None, signals=No
         for name, (_, v) in variables.items()
         if v.type == CosimVariableType.REAL.value and v.causality == output
     ]
-    observer = CosimObserver.create_last_value()
+    steps = round(stop_time / step_size)
+    # libcosim records the signals at every step itself, and all the steps are one call: the samples are
+    # read once, at the end, instead of from Python after every step.
+    observer = CosimObserver.create_time_series(buffer_size=steps + 1)  # the start's sample and every step's
     execution.add_observer(observer)
-    grouped = {}
+    observed = set()
     for name in names:
         index, variable = variables[name]
-        grouped.setdefault(index, []).append((name, variable.reference))
-    steps = round(stop_time / step_size)
-    recorded = {name: np.empty(steps) for name in names}
+        if (index, variable.reference) not in observed:
+            if not observer.start_time_series(index, variable.reference, CosimVariableType.REAL):
+                raise RuntimeError(f"libcosim cannot record {name}: {get_last_error_message()}")
+            observed.add((index, variable.reference))
     start = clock.perf_counter()
-    for k in range(steps):
-        if not execution.step():
-            raise RuntimeError(f"libcosim failed at step {k}")
-        for index, entries in grouped.items():
-            values = observer.last_real_values(index, [reference for _, reference in entries])
-            for (name, _), value in zip(entries, values, strict=True):
-                recorded[name][k] = value
+    if steps and not execution.step(steps):
+        reached = execution.status().current_time / NANOSECONDS
+        raise RuntimeError(f"libcosim failed at t = {reached:g} s: {get_last_error_message()}")
+    read = _real_samples_function()
+    recorded = {name: _recorded_samples(read, observer, *variables[name], steps, step_size) for name in names}
     wall = clock.perf_counter() - start
     time = np.arange(1, steps + 1) * step_size
     return Trajectory(time, recorded, wall)
+
+
+def _real_samples_function():
+    """libcosimc's ``cosim_observer_slave_get_real_samples``, writing into numpy arrays.
+
+    libcosimpy's ``time_series_real_samples`` turns every sample into a Python object, which costs more
+    than the stepping when there are many signals; this is the same C function with numpy's buffers. It is
+    a function object of its own (``CDLL[name]``), so libcosimpy's is left as it is.
+    """
+    from libcosimpy._internal import libcosimc
+    from libcosimpy.CosimObserver import CosimObserver
+
+    function = libcosimc()["cosim_observer_slave_get_real_samples"]
+    function.restype = ctypes.c_int64
+    buffer = functools.partial(np.ctypeslib.ndpointer, flags=("C_CONTIGUOUS", "WRITEABLE"))
+    function.argtypes = [
+        ctypes.POINTER(CosimObserver),
+        ctypes.c_int,  # slave index
+        ctypes.c_uint32,  # value reference
+        ctypes.c_int64,  # first step number
+        ctypes.c_size_t,  # samples to read
+        buffer(np.float64),  # values
+        buffer(np.int64),  # step numbers
+        buffer(np.int64),  # time points, in nanoseconds
+    ]
+    return function
+
+
+def _recorded_samples(read, observer, index, variable, steps, step_size):
+    """The values a time-series observer recorded of ``variable`` at the end of steps 1 .. ``steps``; a
+    RuntimeError if it holds any other steps or times."""
+    values = np.empty(steps)
+    numbers = np.empty(steps, dtype=np.int64)
+    times = np.empty(steps, dtype=np.int64)
+    count = read(observer.ptr(), index, variable.reference, 1, steps, values, numbers, times) if steps else 0
+    expected = np.arange(1, steps + 1, dtype=np.int64)
+    if count != steps or not (
+        np.array_equal(numbers, expected) and np.array_equal(times, expected * round(step_size * NANOSECONDS))
+    ):
+        raise RuntimeError(f"libcosim recorded {variable.name.decode()} at other steps than 1 .. {steps}")
+    return values
 
 
 TIMINGS = ("count", "sum")
