@@ -17,8 +17,8 @@ python build_fmu.py --native
 ``--vehicle`` measures vehicle cases instead: braking in a turn (6 s of
 1 ms steps) through libcosim over the variant and ρ, serially and on 1 and 2
 workers, and the wall and CPU time per simulated second of one case: the
-whole ``run_libcosim`` call (loading the archive, its Python loop of steps
-recording the case's signals), libcosim stepping alone without recording
+whole ``run_libcosim`` call (loading the archive, libcosim's run recording
+the case's signals, reading them), libcosim stepping alone without recording
 (the bound), and one case as the sweep runs it (in its child process). On a
 shared machine the CPU time is the figure that the load does not inflate.
 Build the SSP first:

@@ -3,9 +3,9 @@
     python benchmarks/bench_vehicle_ssp.py [--ssp dist/CombinedSlipVehicle.ssp] [--manoeuvre turn_braking]
 
 Both masters run the same manoeuvre with the same 1 ms step. fmpy's
-simulate_ssp records every connector at every step; libcosim is stepped one
-step at a time from Python and the same vehicle signals are read from its
-last-value observer after each step, so both times include recording.
+simulate_ssp records every connector at every step; libcosim records the same
+vehicle signals in its time-series observer, read at the end of the run, so
+both times include recording.
 Build first: python build_fmu.py && python build_ssp.py
 """
 
