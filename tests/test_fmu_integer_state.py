@@ -102,6 +102,30 @@ def test_an_integer_out_of_range_set_before_initialisation_is_refused_naming_it(
         tire.close()
 
 
+@pytest.mark.parametrize("name", [v.name for v in INTEGER_VARIABLES if v.kind == "Integer"])
+def test_an_integer_at_either_end_of_its_declared_range_is_accepted_and_one_beyond_refused(native_fmu, name):
+    """The declared min and max belong to the range (FMI: min <= value <= max); max + 1 is refused."""
+    variable = interface.BY_NAME[name]
+    for value in (variable.min, variable.max):
+        tire, log = open_tire(native_fmu)
+        try:
+            if name == "sliding_code":  # its last value, velocity_component, asks for projection friction
+                set_integer(tire, "friction_code", interface.enumeration_value("FrictionModel", "projection"))
+            set_integer(tire, name, value)
+            tire.initialize(*POINT)
+            assert errors(log) == [], (value, log)
+            assert all(abs(f) < 1e5 for f in tire.step(0.0, 0.01, *POINT))
+        finally:
+            tire.close()
+    tire, log = open_tire(native_fmu)
+    try:
+        set_integer(tire, name, variable.max + 1)
+        expect_error(tire.initialize, *POINT)
+        assert any(f"parameter {name} = {variable.max + 1} " in m for m in errors(log)), log
+    finally:
+        tire.close()
+
+
 def field_offsets(blob):
     """Byte offset of each integer variable in a serialised state whose tir_file is ''.
 

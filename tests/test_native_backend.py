@@ -297,6 +297,25 @@ def test_the_hand_off_to_the_point_model_agrees_with_numpy_on_both_sides(lam, al
         assert np.array_equal(alone[0], inside[BLOCK - 3])
 
 
+@pytest.mark.parametrize("friction", ["collinear", "projection", "mdr"])
+@pytest.mark.parametrize("lam, alpha", [(1e-158, 1e-158), (3e-158, 0.0), (0.0, -2e-158), (-1e-158, 5e-159)])
+def test_a_slip_speed_whose_squares_underflow_goes_to_the_point_model_though_the_normalised_slip_is_exact(
+    lam, alpha, friction
+):
+    """With limit slips of 1e-158 the normalised slip |(σx/σx°, σy/σy°)| is of order 1, an exact norm,
+    and the point slides (ψ = 1), while the slip speed |(λ cos α, sin α)| is about 1e-158, whose squares
+    are subnormal: its direction, cos β and sin β, needs hypot (slips.norm), so that point alone goes
+    through the point model, and agrees with numpy. Slip projection takes (cos β, sin β) as the sliding
+    direction itself; the collinear and MDR directions are normalised again."""
+    model = CombinedSlip(limit_slips=(1e-158, 1e-158), friction=friction, backend="native")
+    lams, alphas, v, Fz = ordinary_points(2 * BLOCK, seed=4)
+    lams[BLOCK + 5], alphas[BLOCK + 5] = lam, alpha
+    inside = assert_matches_numpy(model, lams, alphas, v, Fz)
+    alone = assert_matches_numpy(model, lam, alpha, v[BLOCK + 5], Fz[BLOCK + 5])
+    assert np.array_equal(alone[0], inside[BLOCK + 5])
+    assert alone[0, vectors.OUTPUTS.index("psi")] == 1.0
+
+
 # α near ±π/2 and λ near ±1, with subnormal and tiny slips of both signs mixed in
 SPECIAL_SLIPS = np.array([-0.9999999999999999, -1.2e-60, -1e-160, -5e-324, 0.0, 1e-310, 1e-160, 1e-9, 1.0])
 SPECIAL_ANGLES = np.array([-1.3997, -1e-160, -2.2250738585072014e-308, 5e-324, 1e-200, 1e-60, 1.5707963])

@@ -31,6 +31,18 @@ def test_load_transfer_moves_weight_forward_when_braking_and_outward_in_a_turn()
     assert lifted[0] == 0.0 and lifted[2] == 0.0 and np.all(lifted >= 0.0)
 
 
+def test_each_axle_carries_its_share_of_the_roll_moment_over_its_own_track():
+    """Moment balance about the x axis: the load difference of an axle's wheels times half its track is
+    its share (roll_stiffness_front, or the rest) of m·ay·h; with different tracks, different loads."""
+    car = CAR.replace(track_front=1.45, track_rear=1.70, roll_stiffness_front=0.6)
+    ay = 4.0
+    loads = planar.normal_loads(car, 0.0, ay)
+    moment = car.mass * ay * car.cog_height
+    assert (loads[1] - loads[0]) * 0.5 * car.track_front == pytest.approx(0.6 * moment, rel=1e-12)
+    assert (loads[3] - loads[2]) * 0.5 * car.track_rear == pytest.approx(0.4 * moment, rel=1e-12)
+    assert loads.sum() == pytest.approx(car.mass * planar.GRAVITY, rel=1e-14)
+
+
 def test_slips_follow_the_tire_convention():
     # A car turning left at 20 m/s with vy < 0 at the rear: the rear wheels move to their right, α > 0.
     forward, left = planar.wheel_velocities(CAR, 20.0, -0.5, 0.1, 0.05)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from combined_slip.conventions import from_iso, to_iso
-from combined_slip.model import slips
+from combined_slip.model import relaxation, slips
 
 LIMIT_X, LIMIT_Y = 0.16, 0.17
 
@@ -128,6 +128,19 @@ def test_relaxation_rate_is_the_derivative_of_the_relaxed_slip():
     assert slips.relaxation_rate(0.3, 0.1, 0.0, sigma) == 0.0  # standstill holds the lag
     assert slips.relaxation_rate(0.3, 0.1, v, 0.0) == 0.0  # no relaxation length, no lag
     np.testing.assert_allclose(slips.relaxation_rate(np.array([0.0, 0.2]), 0.1, v, sigma), [4.0, -4.0])
+
+
+def test_the_float_twins_of_the_lag_follow_11():
+    """model.relaxation, the pythonfmu FMU's numpy-free lag: λ' after a step and dλ'/dt = v·(λ − λ')/σ."""
+    sigma, v, h = 0.5, 20.0, 0.01
+    stepped = 0.1 * (1 - math.exp(-v * h / sigma))
+    assert relaxation.relaxed_slip(0.0, 0.1, v, h, sigma) == pytest.approx(stepped, rel=1e-14)
+    assert relaxation.relaxed_slip(0.3, 0.1, 0.0, h, sigma) == 0.3
+    assert relaxation.relaxed_slip(0.3, 0.1, v, h, 0.0) == 0.1
+    assert relaxation.relaxation_rate(0.02, 0.1, v, sigma) == pytest.approx(20.0 * 0.08 / 0.5, rel=1e-14)
+    assert relaxation.relaxation_rate(0.2, 0.1, 5.0, 0.25) == pytest.approx(5.0 * -0.1 / 0.25, rel=1e-14)
+    assert relaxation.relaxation_rate(0.3, 0.1, 0.0, sigma) == 0.0
+    assert relaxation.relaxation_rate(0.3, 0.1, v, 0.0) == 0.0
 
 
 def test_iso_conversion_round_trips_and_flips_lateral_axes():

@@ -921,13 +921,13 @@ OVERFLOWING = {
         (0.05, 0.02, 15.0, 3000.0),
     ),
     # Within the coefficient bound: exp(PKX3·dfz) overflows at FZMAX (dfz = 1.5) ...
-    "mf61-PKX3": (MF61, "PKX3", "1000", "-: coefficients too large", "10", (0.1, 0.05, 10.0, 9000.0)),
+    "mf61-PKX3": (MF61, "PKX3", "1000", "coefficients too large", "10", (0.1, 0.05, 10.0, 9000.0)),
     # ... and the residual torque exceeds the curve bound.
     "sedan-QDZ7-bound": (
         SEDAN,
         "QDZ7",
         "1e15",
-        "-: coefficients too large",
+        "coefficients too large",
         "1e9",
         (0.05, 0.02, 15.0, 3000.0),
     ),
@@ -939,8 +939,9 @@ def write_overflowing(directory, name, accepted=False):
     source, key, text, what, accepted_text, _ = OVERFLOWING[name]
     lines = replace_value(source_lines(source), key, accepted_text if accepted else text)
     path = write_lines(Path(directory) / f"{name}.tir", lines)
-    line = line_index(lines, key) + 1 if what.startswith(key) else 0
-    return path, f"{path}: line {line}: {what}"
+    if not what.startswith(key):  # a whole-file refusal names no line and no key
+        return path, f"{path}: {what}"
+    return path, f"{path}: line {line_index(lines, key) + 1}: {what}"
 
 
 @pytest.mark.parametrize("name", sorted(OVERFLOWING))
@@ -951,6 +952,30 @@ def test_coefficients_that_overflow_the_curves_are_refused(tmp_path, name):
     assert str(refused.value).startswith(message)
     with pytest.raises(TirError, match=re.escape(message)):
         TirTire(path)
+
+
+@pytest.mark.parametrize(
+    "length, value, refused",
+    [
+        ("'meter'", "1e15", False),  # the bound itself is allowed: at most 1e15
+        ("'meter'", "2e15", True),
+        ("'mm'", "2e15", False),  # 2e12 m/s in SI units
+        ("'mm'", "1e18", False),  # 1e15 m/s
+        ("'mm'", "2e18", True),  # 2e15 m/s
+    ],
+)
+def test_the_coefficient_bound_is_1e15_in_si_units_inclusive(tmp_path, length, value, refused):
+    """LONGVL (a speed, not in the curves) against the documented bound: |value| <= 1e15 after the
+    conversion of the file's [UNITS] to SI."""
+    lines = replace_value(replace_value(source_lines(MF61), "LENGTH", length), "LONGVL", value)
+    path = write_lines(tmp_path / "bound.tir", lines)
+    if not refused:
+        read_tir(path)
+        return
+    line = line_index(lines, "LONGVL") + 1
+    with pytest.raises(TirError) as error:
+        read_tir(path)
+    assert str(error.value).startswith(f"{path}: line {line}: LONGVL: must be at most 1e+15 in magnitude")
 
 
 @pytest.mark.parametrize("name", sorted(OVERFLOWING))

@@ -98,8 +98,8 @@ def test_connectors_connections_and_parameter_sets_match_the_fmus(ssp):
             assert start[0] == "output" and end[0] == "input" and start[2] == end[2]
             ends.append((connection.get("endElement"), connection.get("endConnector")))
         assert len(ends) == len(set(ends))
-        # Every input of the vehicle and the tires is driven by another component.
-        for name in ("vehicle", *system.TIRES):
+        # Every input of the vehicle, the driver and the tires is driven by another component.
+        for name in ("vehicle", "driver", *system.TIRES):
             inputs = {v for v, (causality, _, _) in components[name].items() if causality == "input"}
             assert inputs == {v for c, v in ends if c == name}
         for name, (kind, values) in system.PARAMETER_SETS.items():
