@@ -127,6 +127,9 @@ def test_relaxation_rate_is_the_derivative_of_the_relaxed_slip():
     sigma, v, h = 0.5, 20.0, 1e-7
     stepped = relaxation.relaxed_slip(0.02, 0.1, v, h, sigma)
     assert relaxation.relaxation_rate(0.02, 0.1, v, sigma) == pytest.approx((stepped - 0.02) / h, rel=1e-5)
+    # (11): dλ'/dt = v·(λ − λ')/σ, at two points written out
+    assert relaxation.relaxation_rate(0.02, 0.1, v, sigma) == pytest.approx(20.0 * 0.08 / 0.5, rel=1e-14)
+    assert relaxation.relaxation_rate(0.2, 0.1, 5.0, 0.25) == pytest.approx(5.0 * -0.1 / 0.25, rel=1e-14)
     assert relaxation.relaxation_rate(0.3, 0.1, 0.0, sigma) == 0.0  # standstill holds the lag
     assert relaxation.relaxation_rate(0.3, 0.1, v, 0.0) == 0.0  # no relaxation length, no lag
     np.testing.assert_allclose(relaxation.relaxation_rate(np.array([0.0, 0.2]), 0.1, v, sigma), [4.0, -4.0])
