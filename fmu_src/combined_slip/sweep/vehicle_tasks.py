@@ -93,7 +93,7 @@ def _is_number(value):
 
 
 def parameter_value(name, value, variable):
-    """``value`` typed for ``variable``; ValueError if it is of the wrong type or breaks its rule or range."""
+    """``value`` typed for ``variable``; ValueError if it is of the wrong type or breaks its rule."""
     if variable.kind == "Integer":
         if not isinstance(value, numbers.Integral) or isinstance(value, (bool, np.bool_)):
             raise ValueError(f"{name} = {value!r} must be an integer")
@@ -102,11 +102,8 @@ def parameter_value(name, value, variable):
         if not _is_number(value) or not math.isfinite(value):
             raise ValueError(f"{name} = {value!r} must be a finite number")
         value = float(value)
+    # The declared min/max come from the rule (one source of truth), so the rule is the whole check.
     problem = variable.rule.problem(name, value) if variable.rule is not None else None
-    if problem is None and variable.min is not None and value < variable.min:
-        problem = f"{name} = {value!r} must be >= {variable.min:g}"
-    if problem is None and variable.max is not None and value > variable.max:
-        problem = f"{name} = {value!r} must be <= {variable.max:g}"
     if problem is not None:
         raise ValueError(problem)
     return value
