@@ -59,6 +59,11 @@ def needs(*tools):
         pytest.skip(f"{', '.join(missing)} not installed: apt-get install {packages}")
 
 
+def tool_output(command):
+    """What a binary-reading tool (objdump, llvm-nm, ...) prints; CalledProcessError if it fails."""
+    return subprocess.run(command, capture_output=True, text=True, check=True).stdout
+
+
 def zig_or_skip():
     try:
         return platforms.zig_cc()
@@ -200,12 +205,7 @@ def test_the_aarch64_linux_library_exports_fmi2_only_and_needs_libc_and_libm(eve
 
 def test_the_windows_dll_exports_fmi2_only_and_needs_the_c_runtime_only(every_platform):
     needs("llvm-objdump")
-    headers = subprocess.run(
-        ["llvm-objdump", "-p", str(every_platform.library["win64"])],
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout
+    headers = tool_output(["llvm-objdump", "-p", str(every_platform.library["win64"])])
     assert "Machine: IMAGE_FILE_MACHINE_AMD64" in headers or "file format coff-x86-64" in headers
     table = headers.split("Export Table:")[1].split("\n\n")[0]
     exported = {m.group(1) for m in re.finditer(r"^\s+\d+\s+0x[0-9a-f]+\s+(\S+)$", table, re.MULTILINE)}
@@ -220,34 +220,21 @@ def test_the_macos_library_is_universal_with_the_same_exports_in_each_architectu
     slices = platforms.universal_slices(library.read_bytes())
     assert {cputype for cputype, _, _ in slices} == {platforms.CPU_TYPE_X86_64, platforms.CPU_TYPE_ARM64}
     for arch in ("x86_64", "arm64"):
-        trie = subprocess.run(
-            ["llvm-objdump", "--macho", "--exports-trie", f"--arch={arch}", str(library)],
-            capture_output=True,
-            text=True,
-            check=True,
-        ).stdout
+        trie = tool_output(["llvm-objdump", "--macho", "--exports-trie", f"--arch={arch}", str(library)])
         exported = set(re.findall(r"^0x[0-9A-F]+\s+(\S+)$", trie, re.MULTILINE))
         assert exported - MACHO_HEADER_SYMBOLS == {f"_{name}" for name in FMI2_FUNCTIONS}, arch
-        commands = subprocess.run(
-            ["llvm-objdump", "--macho", "--dylibs-used", f"--arch={arch}", str(library)],
-            capture_output=True,
-            text=True,
-            check=True,
-        ).stdout
+        commands = tool_output(["llvm-objdump", "--macho", "--dylibs-used", f"--arch={arch}", str(library)])
         used = re.findall(r"^\s+(\S+) \(compatibility", commands, re.MULTILINE)
         assert used == [f"@rpath/{library.name}", "/usr/lib/libSystem.B.dylib"]  # its own id, then libSystem
-        undefined = subprocess.run(
-            ["llvm-nm", "-m", "--undefined-only", f"--arch={arch}", str(library)],
-            capture_output=True,
-            text=True,
-            check=True,
-        ).stdout.splitlines()
+        undefined = tool_output(
+            ["llvm-nm", "-m", "--undefined-only", f"--arch={arch}", str(library)]
+        ).splitlines()
         assert undefined and all(line.endswith("(from libSystem)") for line in undefined), arch
 
 
 def glibc_versions(path):
     """The GLIBC_x.y versions the dynamic symbols of the ELF file ``path`` bind, as tuples."""
-    table = subprocess.run(["objdump", "-T", str(path)], capture_output=True, text=True, check=True).stdout
+    table = tool_output(["objdump", "-T", str(path)])
     return {tuple(int(part) for part in found.split(".")) for found in re.findall(r"GLIBC_([0-9.]+)", table)}
 
 
@@ -279,12 +266,7 @@ def test_the_default_host_build_loads_with_glibc_2_17(built_fmus, tmp_path):
 
 def macos_minimum(path, arch):
     """The minimum macOS the load commands of ``arch`` in the Mach-O file ``path`` declare."""
-    headers = subprocess.run(
-        ["llvm-objdump", "--macho", "--private-headers", f"--arch={arch}", str(path)],
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout
+    headers = tool_output(["llvm-objdump", "--macho", "--private-headers", f"--arch={arch}", str(path)])
     found = []
     for command in headers.split("Load command")[1:]:
         field = {"LC_BUILD_VERSION": "minos", "LC_VERSION_MIN_MACOSX": "version"}.get(command.split()[2])
